@@ -1,0 +1,96 @@
+#pragma once
+// The public surface of campaign/: JSON campaigns, their expansion into runs, run identity,
+// the workspace on disk (DESIGN.md §6), executors and the tidy table.
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace jamflow::campaign {
+
+/// One problem in an input file: which file, where (JSON pointer), what value, and why.
+struct Problem {
+  std::string file;
+  std::string pointer;  ///< e.g. "/sweep/product/0/phi"
+  std::string value;    ///< the offending value as JSON text
+  std::string message;  ///< e.g. "unknown key \"ph\" (did you mean \"phi\"?)"
+};
+
+/// Bad input: every problem found. Callers print them and exit 2; nothing is written.
+struct InputError : std::runtime_error {
+  explicit InputError(std::vector<Problem> problems);
+  std::vector<Problem> problems;
+};
+
+/// One run of a campaign: its id and fully resolved parameters (sim::parameters_to_json).
+struct RunSpec {
+  std::string id;
+  nlohmann::json params;
+};
+
+/// A validated, expanded campaign.
+struct Campaign {
+  std::string name;
+  std::string description;
+  std::filesystem::path file;
+  nlohmann::json source;    ///< the campaign as written (stored in WORKSPACE/campaigns/)
+  nlohmann::json run_controls;  ///< the `run` block: checkpoint_interval_s, slurm
+  std::vector<RunSpec> runs;    ///< in dependency order for the continuation protocol
+};
+
+/// Loads, validates and expands a campaign file; a file with `include` yields every included
+/// campaign (recursively). Throws InputError.
+std::vector<Campaign> load_campaigns(const std::filesystem::path& file);
+
+/// Run identity (DESIGN.md §6): first 16 hex digits of SHA-256 of the canonical JSON of the
+/// resolved parameters (keys sorted, numbers as shortest round-trip strings).
+std::string run_id(const nlohmann::json& resolved_params);
+
+enum class RunState { planned, running, done, failed, corrupt, stale };
+std::string to_string(RunState s);
+
+struct RunRecord {
+  std::string id;
+  RunState state;
+  std::string campaign;   ///< first campaign that asked for it
+  std::string reason;     ///< failure or corruption diagnostic
+  nlohmann::json params;
+  nlohmann::json summary;  ///< summary.json when done
+};
+
+/// Read-only view of a workspace: what reports and `status`/`table` use.
+class WorkspaceReader {
+ public:
+  explicit WorkspaceReader(std::filesystem::path dir);
+  const std::filesystem::path& dir() const { return dir_; }
+  std::vector<RunRecord> runs() const;  ///< every run found (index, rebuilt by scan if needed)
+  std::vector<std::string> campaign_names() const;
+  std::vector<std::string> run_ids_of(const std::string& campaign_name) const;
+  std::filesystem::path run_dir(const std::string& id) const;
+  std::filesystem::path result_file(const std::string& id) const;  ///< runs/<id>/result.h5
+
+ private:
+  std::filesystem::path dir_;
+};
+
+/// Tidy CSV (DESIGN.md §6 `jamflow table`): one row per done run, parameter columns, then
+/// each observable and its `_err` column. `campaign_name` empty = every done run.
+std::string table_csv(const WorkspaceReader& ws, const std::string& campaign_name = "");
+
+struct ExecuteOptions {
+  int jobs = 1;
+  std::string executor = "local";  ///< "local" | "slurm"
+  bool retry_failed = false;
+  std::vector<std::string> slurm_opts;
+};
+
+/// Runs every run of the campaigns that is not done (resuming from checkpoints). Returns the
+/// process exit code: 0 all done, 1 some run failed, 130/143 interrupted by SIGINT/SIGTERM.
+int execute(const std::vector<Campaign>& campaigns, const std::filesystem::path& workspace,
+            const ExecuteOptions& options);
+
+}  // namespace jamflow::campaign

@@ -1,0 +1,2 @@
+// Placeholder until campaigns land (issue 4).
+#include "campaign/campaign.hpp"

@@ -1,0 +1,57 @@
+#pragma once
+// The public surface of fits/: theory curves of the paper's section 2, GSL nonlinear
+// least-squares models, the τ_c* scaling collapse and the regime crossover. fits works on
+// tables and knows nothing of the engine.
+
+#include <istream>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace jamflow::fits {
+
+/// A CSV table with a header row (the output of `jamflow table`). Cells kept as text;
+/// numeric access parses them.
+struct Table {
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+
+  static Table read_csv(std::istream& in);          ///< throws std::runtime_error
+  static Table read_csv_file(const std::string& path);
+  bool has(const std::string& column) const;
+  std::vector<double> numbers(const std::string& column) const;  ///< throws if absent/non-numeric
+  /// Rows where `column` equals `value` (numerically when both parse as numbers).
+  Table where(const std::string& column, const std::string& value) const;
+};
+
+/// A fit that cannot give a number: too few points, non-convergence, singular Jacobian, bad
+/// column or model name. The message says which.
+struct FitError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct FitRequest {
+  std::string model;  ///< P_d, eta_d, P_J, eta_J, power_law, collapse, P_J+eta_J, P_d+eta_d, crossover
+  std::string x = "phi";
+  std::string y;      ///< default per model (P_star for P_*, eta_star for eta_*)
+  std::string err;    ///< default y + "_err"
+  std::optional<std::pair<double, double>> window;  ///< unset = automatic window selection
+  std::map<std::string, double> fixed;              ///< --fix k=v
+  std::string tau_col = "tau_c";                    ///< collapse
+  bool free_exponents = false;                      ///< collapse
+};
+
+/// The JSON of `jamflow fit` (DESIGN.md §6): each parameter {"value","err"}, plus chi2_dof,
+/// n_points, window (and model-specific extras). Throws FitError.
+nlohmann::json fit(const Table& table, const FitRequest& request);
+
+/// The fitted curve sampled densely, as CSV text (x, y columns), for plots.
+std::string plot_data_csv(const Table& table, const FitRequest& request,
+                          const nlohmann::json& fit_result, int samples = 200);
+
+}  // namespace jamflow::fits

@@ -1,0 +1,2 @@
+// Placeholder until fits land (issue 5).
+#include "fits/fits.hpp"

@@ -1,0 +1,22 @@
+#pragma once
+// The public surface of reports/: figure tables (CSV), gnuplot scripts and renders, the
+// fitted-values table, the phase diagram and the report document. Reports read tables, fit
+// results and run files through campaign::WorkspaceReader; they never run anything.
+
+#include <filesystem>
+#include <string>
+
+namespace jamflow::reports {
+
+struct ReportOptions {
+  std::filesystem::path workspace = "workspace";
+  std::filesystem::path out = "paper-report";
+  std::string scale;  ///< "tiny" | "quick" | "paper", or empty when unknown (plain `report`)
+};
+
+/// Writes OUT/figures/<label>.{csv,gp,png,svg}, OUT/fits.json, OUT/report.md,
+/// OUT/report.html from whatever runs are done. Returns the exit code (0, or 1 if a fit the
+/// report needs failed).
+int write_report(const ReportOptions& options);
+
+}  // namespace jamflow::reports

@@ -1,0 +1,2 @@
+// Placeholder until reports land (issue 6).
+#include "reports/report.hpp"

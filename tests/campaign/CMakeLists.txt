@@ -1,0 +1,1 @@
+# Suites of jamflow_campaign are added here with jamflow_test(...).
