@@ -10,7 +10,6 @@ option(JAMFLOW_NATIVE "Optimise for this machine's CPU (-march=native); binaries
 option(JAMFLOW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(JAMFLOW_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(JAMFLOW_BUILD_BENCH "Build the Google Benchmark programs" ON)
-option(JAMFLOW_LONG_TESTS "Register the long-form tests (stress suite, long physics runs) with CTest" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
