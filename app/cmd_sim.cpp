@@ -1,7 +1,137 @@
+// `jamflow sim [PARAMS.json] [--set key=value ...] [--out DIR]` (DESIGN.md §6): one run in the
+// foreground, its summary JSON on stdout, progress on stderr only when that is a terminal.
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
+#include "sim/engine.hpp"
 
 namespace jamflow::app {
+namespace {
 
-int cmd_sim(const SimOptions&) { return not_implemented("sim"); }
+std::atomic<int> stop_signal{0};
+extern "C" void on_signal(int sig) { stop_signal.store(sig); }
+
+/// "--set key=value": the value is JSON when it parses as JSON (numbers, arrays, "auto" as a
+/// quoted string), otherwise the bare word as a string (dispersity=mono).
+bool apply_set(nlohmann::json& j, const std::string& kv) {
+  const auto eq = kv.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    fmt::print(stderr, "jamflow sim: --set {}: expected key=value\n", kv);
+    return false;
+  }
+  const std::string key = kv.substr(0, eq), text = kv.substr(eq + 1);
+  auto parsed = nlohmann::json::parse(text, nullptr, false);
+  j[key] = parsed.is_discarded() ? nlohmann::json(text) : parsed;
+  return true;
+}
+
+void write_text_atomically(const std::filesystem::path& target, const std::string& text) {
+  const auto tmp = target.parent_path() / ("." + target.filename().string() + ".tmp");
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    f << text;
+    f.flush();
+    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  if (FILE* f = std::fopen(tmp.c_str(), "rb")) {
+    fsync(fileno(f));
+    std::fclose(f);
+  }
+  std::filesystem::rename(tmp, target);
+}
+
+}  // namespace
+
+int cmd_sim(const SimOptions& o) {
+  nlohmann::json j = nlohmann::json::object();
+  if (!o.params_file.empty()) {
+    std::ifstream in(o.params_file);
+    if (!in) {
+      fmt::print(stderr, "jamflow sim: cannot read {}\n", o.params_file);
+      return 2;
+    }
+    j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) {
+      fmt::print(stderr, "jamflow sim: {}: not a JSON object of parameter keys\n", o.params_file);
+      return 2;
+    }
+  }
+  for (const auto& kv : o.sets)
+    if (!apply_set(j, kv)) return 2;
+
+  sim::Parameters p;
+  try {
+    p = sim::parameters_from_json(j);
+  } catch (const sim::ParameterError& e) {
+    fmt::print(stderr, "jamflow sim: bad parameter{}: {}\n", o.params_file.empty() ? "" : " in " + o.params_file,
+               e.what());
+    return 2;
+  }
+
+  sim::RunOptions ro;
+  if (!o.out_dir.empty()) {
+    const std::filesystem::path dir(o.out_dir);
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) {
+      fmt::print(stderr, "jamflow sim: --out {}: {}\n", o.out_dir, ec.message());
+      return 2;
+    }
+    ro.files.checkpoint = dir / "checkpoint.h5";
+    ro.files.checkpoint_prev = dir / "checkpoint.prev.h5";
+    ro.files.result = dir / "result.h5";
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  ro.stop_signal = &stop_signal;
+  if (isatty(STDERR_FILENO)) {
+    ro.on_progress = [](const sim::Progress& pr) {
+      fmt::print(stderr, "\r{:<11} step {:>10}  strain {:8.3f} / {:.3f}  {:.3g} particle-steps/s ", pr.stage,
+                 pr.step, pr.strain, pr.strain_target, pr.particle_steps_per_s);
+      std::fflush(stderr);
+    };
+  }
+
+  sim::RunOutcome out;
+  try {
+    out = sim::run(p, ro);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "\njamflow sim: run failed: {}\n", e.what());
+    return 1;
+  }
+  if (ro.on_progress) fmt::print(stderr, "\n");
+  if (out.status == sim::RunStatus::interrupted) {
+    const int sig = stop_signal.load();
+    fmt::print(stderr, "jamflow sim: interrupted by signal {}{}\n", sig,
+               o.out_dir.empty() ? "" : fmt::format("; checkpoint in {}", o.out_dir));
+    return 128 + sig;
+  }
+  const std::string text = out.summary.dump(2);
+  if (!o.out_dir.empty()) {
+    try {
+      write_text_atomically(std::filesystem::path(o.out_dir) / "summary.json", text + "\n");
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "jamflow sim: {}\n", e.what());
+      return 1;
+    }
+  }
+  std::cout << text << std::endl;
+  if (out.status == sim::RunStatus::failed) {
+    fmt::print(stderr, "jamflow sim: run failed: {}\n", out.summary["failure"].dump());
+    return 1;
+  }
+  return 0;
+}
 
 }  // namespace jamflow::app

@@ -1,5 +1,17 @@
 add_library(jamflow_sim
-  engine_stub.cpp)
+  parameters.cpp
+  derived_quantities.cpp
+  restitution_calibration.cpp
+  neighbour_list.cpp
+  pair_forces.cpp
+  integrator.cpp
+  preparation.cpp
+  block_average.cpp
+  sampler.cpp
+  hdf5_file.cpp
+  checkpoint.cpp
+  result_file.cpp
+  run.cpp)
 target_include_directories(jamflow_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(jamflow_sim
   PUBLIC nlohmann_json::nlohmann_json jamflow_options

@@ -1,0 +1,39 @@
+#pragma once
+// Failure detection: NaN/Inf in the state, an overlap beyond 0.3 σ_ij, or a temperature
+// runaway end a run with a diagnostic instead of a silent garbage number.
+
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/state.hpp"
+
+namespace jamflow::sim {
+
+inline constexpr double max_overlap_ratio = 0.3;
+inline constexpr double max_temperature = 1.0;  ///< peculiar T in k σ0²: far beyond any sheared state here
+
+struct Failure {
+  long long step;
+  int particle;  ///< original particle number, −1 when not about one particle
+  std::string quantity;
+  double value;
+  nlohmann::json to_json() const {
+    nlohmann::json v = std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(std::to_string(value));
+    return {{"step", step}, {"particle", particle}, {"quantity", quantity}, {"value", v}};
+  }
+};
+
+/// The first particle with a non-finite position or velocity.
+inline std::optional<Failure> non_finite(const State& s, long long step) {
+  const std::pair<const char*, const std::vector<double>*> arrays[] = {
+      {"x", &s.x}, {"y", &s.y}, {"vx", &s.vx}, {"vy", &s.vy}};
+  for (const auto& [name, v] : arrays)
+    for (int k = 0; k < s.N; ++k)
+      if (!std::isfinite((*v)[k])) return Failure{step, s.id[k], name, (*v)[k]};
+  return std::nullopt;
+}
+
+}  // namespace jamflow::sim

@@ -1,0 +1,137 @@
+// Cell-list construction of the half Verlet list across Lees–Edwards images.
+
+#include "sim/neighbour_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/lees_edwards_box.hpp"
+
+namespace jamflow::sim {
+namespace {
+
+std::uint64_t pair_key(std::int32_t a, std::int32_t b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+}
+
+template <class T>
+void permute(std::vector<T>& v, const std::vector<std::int32_t>& order) {
+  std::vector<T> out(v.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
+  v.swap(out);
+}
+
+struct CellGrid {
+  int nx = 0, ny = 0;
+  double w = 0;  // cell side (nx == ny: the box is square)
+  int cell_of(double x, double y, double L) const {
+    int cx = static_cast<int>(x / w), cy = static_cast<int>((y + 0.5 * L) / w);
+    cx = std::clamp(cx, 0, nx - 1);
+    cy = std::clamp(cy, 0, ny - 1);
+    return cy * nx + cx;
+  }
+};
+
+}  // namespace
+
+void build_neighbour_list(State& s) {
+  NeighbourList& list = s.list;
+  const double L = s.L, inv_L = 1.0 / L;
+  double dmax = 0;
+  for (double d : s.diameter) dmax = std::max(dmax, d);
+  list.sigma_max = dmax;
+  const double range = dmax + list.skin;
+
+  // Contacts before the rebuild, by original particle number.
+  std::vector<std::uint64_t> touching;
+  for (std::size_t k = 0; k < list.i.size(); ++k)
+    if (list.in_contact[k]) touching.push_back(pair_key(s.id[list.i[k]], s.id[list.j[k]]));
+  std::sort(touching.begin(), touching.end());
+
+  CellGrid grid;
+  grid.nx = grid.ny = static_cast<int>(std::floor(L / range));
+  const bool use_cells = grid.nx >= 3;
+  std::vector<int> cell_start;
+  std::vector<int> cell;
+  if (use_cells) {
+    grid.w = L / grid.nx;
+    const int ncell = grid.nx * grid.ny;
+    cell.resize(s.N);
+    std::vector<int> count(ncell + 1, 0);
+    for (int k = 0; k < s.N; ++k) ++count[(cell[k] = grid.cell_of(s.x[k], s.y[k], L)) + 1];
+    for (int c = 0; c < ncell; ++c) count[c + 1] += count[c];
+    cell_start = count;
+    std::vector<std::int32_t> order(s.N);
+    for (int k = 0; k < s.N; ++k) order[count[cell[k]]++] = k;  // stable counting sort
+    for (auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.fx, &s.fy, &s.diameter}) permute(*v, order);
+    permute(s.id, order);
+    permute(cell, order);
+  }
+
+  list.i.clear();
+  list.j.clear();
+  auto consider = [&](int a, int b) {
+    const PairVector r = nearest_image(s.x[a], s.y[a], s.x[b], s.y[b], L, inv_L, s.offset);
+    const double cut = 0.5 * (s.diameter[a] + s.diameter[b]) + list.skin;
+    if (r.dx * r.dx + r.dy * r.dy < cut * cut) {
+      list.i.push_back(a);
+      list.j.push_back(b);
+    }
+  };
+  if (use_cells) {
+    for (int a = 0; a < s.N; ++a) {
+      const int cy = cell[a] / grid.nx;
+      for (int drow = -1; drow <= 1; ++drow) {
+        int row = cy + drow;
+        double shift = 0;  // which image of the row: its x positions appear displaced by shift δ
+        if (row < 0) row += grid.ny, shift = -1;
+        if (row >= grid.ny) row -= grid.ny, shift = 1;
+        // Columns whose image (x + shift δ) can lie within `range` of x_a.
+        const double xc = s.x[a] - shift * s.offset;
+        const int c0 = static_cast<int>(std::floor((xc - range) / grid.w));
+        const int c1 = static_cast<int>(std::floor((xc + range) / grid.w));
+        for (int c = c0; c <= c1; ++c) {
+          const int col = ((c % grid.nx) + grid.nx) % grid.nx;
+          const int id = row * grid.nx + col;
+          for (int b = cell_start[id]; b < cell_start[id + 1]; ++b)
+            if (b > a) consider(a, b);
+        }
+      }
+    }
+  } else {
+    for (int a = 0; a < s.N; ++a)
+      for (int b = a + 1; b < s.N; ++b) consider(a, b);
+  }
+
+  list.in_contact.assign(list.i.size(), 0);
+  if (!touching.empty())
+    for (std::size_t k = 0; k < list.i.size(); ++k)
+      list.in_contact[k] = std::binary_search(touching.begin(), touching.end(),
+                                              pair_key(s.id[list.i[k]], s.id[list.j[k]]));
+  std::fill(s.ux.begin(), s.ux.end(), 0.0);
+  std::fill(s.uy.begin(), s.uy.end(), 0.0);
+  list.strain_since_build = 0;
+  list.max_drift2 = 0;
+  ++list.builds;
+}
+
+std::vector<std::pair<int, int>> brute_force_pairs(const State& s, double extra) {
+  std::vector<std::pair<int, int>> out;
+  // Every image: j + (a, b) boxes, with the row shift b carrying the offset b δ.
+  for (int a = 0; a < s.N; ++a)
+    for (int b = a + 1; b < s.N; ++b) {
+      const double cut = 0.5 * (s.diameter[a] + s.diameter[b]) + extra;
+      bool found = false;
+      for (int sy = -1; sy <= 1 && !found; ++sy)
+        for (int sx = -2; sx <= 2 && !found; ++sx) {
+          const double dx = s.x[a] - (s.x[b] + sy * s.offset + sx * s.L);
+          const double dy = s.y[a] - (s.y[b] + sy * s.L);
+          found = dx * dx + dy * dy < cut * cut;
+        }
+      if (found) out.emplace_back(a, b);
+    }
+  return out;
+}
+
+}  // namespace jamflow::sim

@@ -1,0 +1,181 @@
+// One run: preparation (or checkpoint / continuation start), the sheared transient, sampling
+// with the optional adaptive stop, periodic checkpoints, and the summary of DESIGN.md §6.
+
+#include <chrono>
+#include <cmath>
+
+#include "sim/checkpoint.hpp"
+#include "sim/failure_check.hpp"
+#include "sim/integrator.hpp"
+#include "sim/preparation.hpp"
+#include "sim/result_file.hpp"
+#include "sim/run_internal.hpp"
+
+namespace jamflow::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+long long steps_for(double strain, double per_step) {
+  // Integer step targets: the protocol never depends on a floating-point strain sum.
+  return static_cast<long long>(std::ceil(strain / per_step - 1e-9));
+}
+
+const char* stage_name(Stage s) { return s == Stage::equilibrate ? "equilibrate" : "sample"; }
+
+}  // namespace
+
+RunOutcome run(const Parameters& p, const RunOptions& options) { return run_counted(p, options, nullptr); }
+
+RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* work_out) {
+  const auto t_start = Clock::now();
+  const Derived d = derive(p);
+  const nlohmann::json pj = parameters_to_json(p);
+  const MeasureFlags flags = MeasureFlags::from(p.measure);
+  const SpringDashpot law{d.zeta};
+  const double per_step = d.gamma_dot * p.dt, V = d.L * d.L;
+
+  Checkpoint c{State{}, Sampler(flags), RunClock{}};
+  bool restored = false;
+  if (!o.files.checkpoint.empty()) {
+    if (auto ck = load_checkpoint(o.files.checkpoint, o.files.checkpoint_prev, pj, flags)) {
+      c = std::move(*ck);
+      restored = true;
+    }
+  }
+  if (!restored) {
+    if (o.stop_signal && o.stop_signal->load()) return {RunStatus::interrupted, {}};
+    if (!o.files.initial_state.empty()) {
+      c.state = continue_from(p, d, o.files.initial_state);
+    } else {
+      const double T0 = p.initial_temperature.value_or(auto_initial_temperature(p, d));
+      c.state = prepare_state(p, d, T0, c.clock.prep_steps);
+    }
+    initial_forces(c.state, law, flags.collisions);
+  }
+  State& s = c.state;
+  Sampler& sampler = c.sampler;
+  RunClock& clock = c.clock;
+
+  const long long equil_steps = steps_for(p.strain_equil, per_step);
+  const long long sample_min = steps_for(p.strain_sample, per_step);
+  const long long sample_max = p.target_rel_error > 0 ? std::max(sample_min, steps_for(p.strain_max, per_step)) : sample_min;
+  // The adaptive stop looks at the errors every half unit of strain (a whole number of samples).
+  const long long adapt_every = std::max<long long>(1, steps_for(0.5, per_step) / p.sample_every) * p.sample_every;
+  const double sample_interval = p.sample_every * p.dt;
+
+  long long session_steps = restored ? 0 : clock.prep_steps;
+  auto last_progress = t_start, last_checkpoint = t_start;
+  auto totals = [&]() {
+    const double wall = clock.wall_before + std::chrono::duration<double>(Clock::now() - t_start).count();
+    return std::pair{wall, clock.steps_before + session_steps};
+  };
+  auto checkpoint_now = [&]() {
+    if (o.files.checkpoint.empty()) return;
+    const auto [wall, steps] = totals();
+    RunClock saved = clock;
+    saved.wall_before = wall;
+    saved.steps_before = steps;
+    std::swap(clock, saved);
+    save_checkpoint(o.files.checkpoint, o.files.checkpoint_prev, pj, c);
+    std::swap(clock, saved);
+  };
+  auto summary_base = [&](const char* status) {
+    const auto [wall, steps] = totals();
+    nlohmann::json j = {{"parameters", pj},
+                        {"engine_version", engine_version()},
+                        {"zeta", d.zeta},
+                        {"t_c", d.t_c},
+                        {"gamma_dot", d.gamma_dot},
+                        {"L", d.L},
+                        {"steps", clock.sheared_steps},
+                        {"strain", clock.sheared_steps * per_step},
+                        {"strain_sampled", clock.sample_steps * per_step},
+                        {"wall_s", wall},
+                        {"particle_steps_per_s", wall > 0 ? static_cast<double>(steps) * p.N / wall : 0.0},
+                        {"status", status}};
+    return j;
+  };
+
+  std::optional<Failure> failure;
+  while (clock.stage != Stage::done) {
+    if (clock.stage == Stage::equilibrate && clock.sheared_steps >= equil_steps) {
+      clock.stage = Stage::sample;
+      clock.sample_steps = 0;
+      sampler.new_contacts = 0;
+    }
+    if (o.stop_signal && o.stop_signal->load()) {
+      checkpoint_now();
+      if (work_out) *work_out = sampler.work;
+      return {RunStatus::interrupted, {}};
+    }
+    const bool sampling = clock.stage == Stage::sample;
+    const bool sample_now = sampling && (clock.sample_steps + 1) % p.sample_every == 0;
+    const bool virial = sample_now && sampler.needs_virial();
+    const bool track = sampler.needs_tracking();
+    const PairSums sums = velocity_verlet_step(s, law, p.dt, virial, track);
+    ++session_steps;
+    ++clock.sheared_steps;
+    if (virial) ++sampler.work.virial_evaluations;
+    if (track) ++sampler.work.tracked_steps;
+    if (sampling) sampler.new_contacts += sums.new_contacts;
+
+    if (sums.worst_overlap > max_overlap_ratio) {
+      failure = Failure{clock.sheared_steps, s.id[sums.worst_particle], "overlap", sums.worst_overlap};
+      break;
+    }
+    if (sample_now || clock.sheared_steps % 1000 == 0) {
+      if ((failure = non_finite(s, clock.sheared_steps))) break;
+    }
+    if (sampling) {
+      ++clock.sample_steps;
+      if (sample_now) {
+        sampler.sample(s, sums, sample_interval);
+        if (sampler.needs_kinetics() && sampler.T.pending_n == 0 && !sampler.T.values.empty() &&
+            sampler.T.values.back() > max_temperature) {
+          failure = Failure{clock.sheared_steps, -1, "temperature", sampler.T.values.back()};
+          break;
+        }
+        const auto k = static_cast<long long>(sampler.snapshots.size());
+        if (flags.snapshots && k < 4 && clock.sample_steps * 3 >= k * sample_min)
+          sampler.take_snapshot(s, clock.sheared_steps * per_step);
+      }
+      if (clock.sample_steps >= sample_min) {
+        if (p.target_rel_error == 0 || clock.sample_steps >= sample_max)
+          clock.stage = Stage::done;
+        else if (clock.sample_steps % adapt_every == 0 && sampler.worst_relative_error(p, d, V) <= p.target_rel_error)
+          clock.stage = Stage::done;
+      }
+    }
+    if ((session_steps & 63) == 0) {
+      const auto now = Clock::now();
+      if (o.on_progress && now - last_progress >= std::chrono::seconds(1)) {
+        last_progress = now;
+        const auto [wall, steps] = totals();
+        o.on_progress({stage_name(clock.stage), clock.sheared_steps, clock.sheared_steps * per_step,
+                       (equil_steps + sample_min) * per_step, wall > 0 ? steps * p.N / wall : 0.0});
+      }
+      if (std::chrono::duration<double>(now - last_checkpoint).count() >= o.checkpoint_interval_s) {
+        checkpoint_now();
+        last_checkpoint = Clock::now();
+      }
+    }
+  }
+
+  if (work_out) *work_out = sampler.work;
+  if (failure) {
+    nlohmann::json summary = summary_base("failed");
+    summary["failure"] = failure->to_json();
+    if (!o.files.result.empty()) write_result(o.files.result, pj, summary, s, sampler, sample_interval);
+    return {RunStatus::failed, summary};
+  }
+  if (flags.snapshots && (sampler.snapshots.empty() || sampler.snapshots.back().strain != clock.sheared_steps * per_step))
+    sampler.take_snapshot(s, clock.sheared_steps * per_step);
+  nlohmann::json summary = summary_base("done");
+  summary.update(sampler.observables(p, d, V));
+  if (!o.files.result.empty()) write_result(o.files.result, pj, summary, s, sampler, sample_interval);
+  if (work_out) *work_out = sampler.work;
+  return {RunStatus::done, summary};
+}
+
+}  // namespace jamflow::sim

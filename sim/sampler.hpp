@@ -1,0 +1,54 @@
+#pragma once
+// Sampling of the observables of DESIGN.md §2 (eqs. P:ex, S:calc and the reduced quantities)
+// into time series, and the summary with block-averaging errors. Only what `measure` asks
+// for is computed; the work counters prove it.
+
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/block_average.hpp"
+#include "sim/engine.hpp"
+#include "sim/measure.hpp"
+#include "sim/pair_forces.hpp"
+#include "sim/state.hpp"
+
+namespace jamflow::sim {
+
+/// Counts of the optional work actually done (a counter, not a timer).
+struct WorkCounters {
+  long long virial_evaluations = 0;  ///< force evaluations that accumulated the virial
+  long long tracked_steps = 0;       ///< force evaluations that tracked new contacts
+  long long profile_samples = 0;
+  long long snapshots = 0;
+  long long kinetic_samples = 0;
+};
+
+struct Sampler {
+  static constexpr int profile_bins = 20;
+  MeasureFlags flags;
+  Series T, P, S, Z, rate;                 ///< per-sample values
+  std::vector<Series> profile_sum, profile_count;  ///< per bin: Σ v_x and count, per sample
+  long long new_contacts = 0;              ///< new contacts since the last sample
+  std::vector<Snapshot> snapshots;
+  WorkCounters work;
+
+  explicit Sampler(const MeasureFlags& f = {});
+  bool needs_virial() const { return flags.stress || flags.contacts; }
+  bool needs_tracking() const { return flags.collisions; }
+  bool needs_kinetics() const { return flags.stress || flags.temperature; }
+  long long samples() const;
+
+  /// One sample at the end of a step: `sums` from that step's force evaluation, `interval`
+  /// the time since the previous sample (for the collision rate).
+  void sample(const State& s, const PairSums& sums, double interval);
+  void take_snapshot(const State& s, double strain);
+
+  /// The observables as {"mean", "err"} under the names of DESIGN.md §6.
+  nlohmann::json observables(const Parameters& p, const Derived& d, double V) const;
+  /// Largest relative error among the requested headline observables (adaptive stop).
+  double worst_relative_error(const Parameters& p, const Derived& d, double V) const;
+  VelocityProfile profile(double L) const;
+};
+
+}  // namespace jamflow::sim

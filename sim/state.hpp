@@ -1,0 +1,40 @@
+#pragma once
+// The dynamical state of one run: N disks as structure of arrays (double precision), the
+// Lees–Edwards box and the neighbour list. Everything that determines future bits lives here
+// or in the Sampler, so a checkpoint of both continues a run bit-exactly.
+
+#include <cstdint>
+#include <vector>
+
+namespace jamflow::sim {
+
+/// Half Verlet list (i < j in the current particle order) with per-pair contact flags.
+struct NeighbourList {
+  std::vector<std::int32_t> i, j;
+  std::vector<std::uint8_t> in_contact;  ///< overlapping at the last force evaluation
+  double skin = 0.2;
+  double sigma_max = 1.0;                ///< largest σ_ij, the contact range
+  double strain_since_build = 0;         ///< Δγ since the last build (affine part of the criterion)
+  double max_drift2 = 0;                 ///< running max of |non-affine displacement|² since build
+  long long builds = 0;
+};
+
+struct State {
+  int N = 0;
+  double L = 0;          ///< box side; x ∈ [0, L), y ∈ [−L/2, L/2) measured from the centre
+  double offset = 0;     ///< Lees–Edwards offset δ ∈ [0, L) of the image above (DESIGN.md §1)
+  double gamma_dot = 0;  ///< shear rate now applied (0 while preparing)
+  std::vector<double> x, y, vx, vy, fx, fy, diameter;
+  std::vector<double> ux, uy;  ///< non-affine displacement since the last list build
+  std::vector<std::int32_t> id;  ///< original particle number (arrays are re-sorted by cell)
+  NeighbourList list;
+
+  void resize(int n) {
+    N = n;
+    for (auto* v : {&x, &y, &vx, &vy, &fx, &fy, &diameter, &ux, &uy}) v->assign(n, 0.0);
+    id.resize(n);
+    for (int k = 0; k < n; ++k) id[k] = k;
+  }
+};
+
+}  // namespace jamflow::sim
