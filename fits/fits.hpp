@@ -35,6 +35,13 @@ struct FitError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The subset of FitError that is bad input rather than a failed fit: unknown model or
+/// column, bad window/fix value, non-numeric cell. `jamflow fit` exits 2 on it, 1 on any
+/// other FitError. (Added by fits/; catching FitError still catches both.)
+struct FitInputError : FitError {
+  using FitError::FitError;
+};
+
 struct FitRequest {
   std::string model;  ///< P_d, eta_d, P_J, eta_J, power_law, collapse, P_J+eta_J, P_d+eta_d, crossover
   std::string x = "phi";
@@ -53,5 +60,24 @@ nlohmann::json fit(const Table& table, const FitRequest& request);
 /// The fitted curve sampled densely, as CSV text (x, y columns), for plots.
 std::string plot_data_csv(const Table& table, const FitRequest& request,
                           const nlohmann::json& fit_result, int samples = 200);
+
+/// One point of the τ_c* scaling collapse (added by fits/): x = (φ_J − φ)/τ_c*^{x_exponent},
+/// y = y_data · τ_c*^{y_exponent} (P* τ_c*^{4/5} or η* τ_c*^{6/5}), its error scaled the same
+/// way, and the fitted master curve at x.
+struct CollapsedPoint {
+  double phi = 0, tau_c = 0;
+  double x = 0, y = 0, y_err = 0;
+  double master = 0;
+};
+
+/// The collapsed points of a `collapse` fit: the points the fit used (its window, y > 0),
+/// scaled with its phi_J and exponents. `fit_result` is what fit() returned for `request`.
+/// Throws FitInputError when fit_result is not a collapse result.
+std::vector<CollapsedPoint> collapsed_table(const Table& table, const FitRequest& request,
+                                            const nlohmann::json& fit_result);
+
+/// The same as CSV text: phi, tau_c, x, y, y_err, master.
+std::string collapsed_table_csv(const Table& table, const FitRequest& request,
+                                const nlohmann::json& fit_result);
 
 }  // namespace jamflow::fits

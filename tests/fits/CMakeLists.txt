@@ -1,1 +1,2 @@
-# Suites of jamflow_fits are added here with jamflow_test(...).
+# Suites of jamflow_fits. Synthetic data come from gsl_rng with fixed seeds (synthetic.hpp).
+jamflow_test(test_fits_theory SOURCES test_theory.cpp LIBS jamflow_fits LABELS fits TIMEOUT 60)
