@@ -7,6 +7,7 @@ add_library(jamflow_fits
   window_selection.cpp
   fit_result.cpp
   law_models.cpp
+  master_curve.cpp
   collapse.cpp
   crossover.cpp
   fit.cpp)

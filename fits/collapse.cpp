@@ -11,6 +11,7 @@
 
 #include "fits/fit_result.hpp"
 #include "fits/least_squares.hpp"
+#include "fits/master_curve.hpp"
 #include "fits/series.hpp"
 #include "fits/table_numbers.hpp"
 
@@ -58,54 +59,34 @@ Points read_points(const Table& table, const FitRequest& r, const std::string& y
   return p;
 }
 
-// The master curve's variable t = (asinh(x/x0) − s_mid)/s_half, fixed once from the start so
-// that the polynomial coefficients stay well conditioned.
-struct MasterScale {
-  double x0 = 1, s_mid = 0, s_half = 1;
-  double t(double x) const { return (std::asinh(x / x0) - s_mid) / s_half; }
-  double dt_dx(double x) const { return 1.0 / (s_half * std::sqrt(x0 * x0 + x * x)); }
-};
-
 double scaled_x(double phi_J, double phi, double ln_tau, double xe) {
   return (phi_J - phi) * std::exp(-xe * ln_tau);
 }
 
-MasterScale scale_for(const Points& p, double phi_J, double xe) {
+// Master curve for trial φ_J and x exponent: x0 = median |x|, breakpoints spanning the data.
+MasterCurve master_for(const Points& p, double phi_J, double xe, int n_breaks) {
   std::vector<double> ax;
   for (std::size_t i = 0; i < p.size(); ++i) ax.push_back(std::abs(scaled_x(phi_J, p.phi[i], p.ln_tau[i], xe)));
   std::nth_element(ax.begin(), ax.begin() + ax.size() / 2, ax.end());
-  MasterScale m;
-  m.x0 = std::max(ax[ax.size() / 2], 1e-12);
+  const double x0 = std::max(ax[ax.size() / 2], 1e-12);
   double smin = std::numeric_limits<double>::infinity(), smax = -smin;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double s = std::asinh(scaled_x(phi_J, p.phi[i], p.ln_tau[i], xe) / m.x0);
+    const double s = std::asinh(scaled_x(phi_J, p.phi[i], p.ln_tau[i], xe) / x0);
     smin = std::min(smin, s), smax = std::max(smax, s);
   }
-  m.s_mid = 0.5 * (smin + smax);
-  m.s_half = std::max(0.5 * (smax - smin), 1e-6);
-  return m;
-}
-
-double poly(const std::vector<double>& c, double t, double* deriv) {
-  double v = 0, d = 0;
-  for (std::size_t k = c.size(); k-- > 0;) {
-    d = d * t + v;
-    v = v * t + c[k];
-  }
-  if (deriv) *deriv = d;
-  return v;
+  return MasterCurve(x0, smin, smax, n_breaks);
 }
 
 // For fixed φ_J and exponents the master curve is linear in its coefficients.
-double linear_master(const Points& p, double phi_J, double ye, double xe, int degree,
-                     const MasterScale& m, std::vector<double>& coef) {
-  const std::size_t n = p.size(), k = static_cast<std::size_t>(degree) + 1;
+double linear_master(const Points& p, double phi_J, double ye, double xe, const MasterCurve& m,
+                     std::vector<double>& coef) {
+  const std::size_t n = p.size(), k = m.n_coefficients();
   Eigen::MatrixXd A(n, k);
   Eigen::VectorXd b(n);
+  std::vector<double> B;
   for (std::size_t i = 0; i < n; ++i) {
-    const double t = m.t(scaled_x(phi_J, p.phi[i], p.ln_tau[i], xe));
-    double tk = 1;
-    for (std::size_t j = 0; j < k; ++j, tk *= t) A(i, j) = tk / p.sigma[i];
+    m.basis(scaled_x(phi_J, p.phi[i], p.ln_tau[i], xe), B, nullptr);
+    for (std::size_t j = 0; j < k; ++j) A(i, j) = B[j] / p.sigma[i];
     b(i) = (p.ln_y[i] + ye * p.ln_tau[i]) / p.sigma[i];
   }
   const Eigen::VectorXd c = A.colPivHouseholderQr().solve(b);
@@ -120,8 +101,8 @@ nlohmann::json fit_collapse(const Table& table, const FitRequest& request) {
   std::map<std::string, double> fixed = request.fixed;
   for (const auto& [k, v] : fixed) {
     (void)v;
-    if (k != "phi_J" && k != "y_exponent" && k != "x_exponent" && k != "degree")
-      throw FitInputError(fmt::format("--fix {}: collapse has phi_J, y_exponent, x_exponent, degree", k));
+    if (k != "phi_J" && k != "y_exponent" && k != "x_exponent" && k != "breakpoints")
+      throw FitInputError(fmt::format("--fix {}: collapse has phi_J, y_exponent, x_exponent, breakpoints", k));
   }
   // Theory exponents (section 3.3): P* τ^{4/5}, η* τ^{6/5}, x = |Φ|/τ^{2/5}.
   double ye0 = 0, xe0 = 0.4;
@@ -146,33 +127,35 @@ nlohmann::json fit_collapse(const Table& table, const FitRequest& request) {
   const bool free_xe = request.free_exponents && !fixed.count("x_exponent");
   const std::size_t n = p.size();
 
-  // Starting values: scan φ_J (unless fixed) and the degree, the master curve linear at each.
+  // Starting values: scan φ_J (unless fixed) and the number of breakpoints, the master
+  // curve linear at each; the number of breakpoints by BIC.
   const double span = std::max(p.hi - p.lo, 1e-3);
-  const int max_degree = fixed.count("degree") ? static_cast<int>(fixed["degree"])
-                                               : std::min<int>(6, static_cast<int>(n) - 5);
-  const int min_degree = fixed.count("degree") ? max_degree : 1;
-  if (max_degree < 1 || (max_degree < min_degree))
-    throw FitError(fmt::format("too few points for a collapse: {}", n));
+  const int fixed_breaks = fixed.count("breakpoints") ? static_cast<int>(fixed["breakpoints"]) : 0;
+  // A spline with b breakpoints has b + 2 coefficients; keep at least 5 degrees of freedom.
+  const int max_breaks = fixed_breaks ? fixed_breaks : std::min<int>(10, static_cast<int>(n) - 8);
+  const int min_breaks = fixed_breaks ? fixed_breaks : 2;
+  if (max_breaks < 2 || max_breaks < min_breaks)
+    throw FitError(fmt::format("too few points for a collapse: {} (need at least 10)", n));
   double best_bic = std::numeric_limits<double>::infinity(), start_phi = 0;
-  int degree = min_degree;
-  for (int d = min_degree; d <= max_degree; ++d) {
+  int n_breaks = min_breaks;
+  for (int nb = min_breaks; nb <= max_breaks; ++nb) {
     const int steps = fixed.count("phi_J") ? 1 : 301;
-    for (int s = 0; s < steps; ++s) {
-      const double phi_J = fixed.count("phi_J") ? fixed["phi_J"] : p.lo + 1.5 * span * s / (steps - 1);
+    for (int k = 0; k < steps; ++k) {
+      const double phi_J = fixed.count("phi_J") ? fixed["phi_J"] : p.lo + 1.5 * span * k / (steps - 1);
       std::vector<double> c;
-      const double c2 = linear_master(p, phi_J, ye0, xe0, d, scale_for(p, phi_J, xe0), c);
-      const double bic = c2 + (d + 2) * std::log(static_cast<double>(n));
-      if (bic < best_bic) best_bic = bic, start_phi = phi_J, degree = d;
+      const double c2 = linear_master(p, phi_J, ye0, xe0, master_for(p, phi_J, xe0, nb), c);
+      const double bic = c2 + (nb + 3) * std::log(static_cast<double>(n));
+      if (bic < best_bic) best_bic = bic, start_phi = phi_J, n_breaks = nb;
     }
   }
-  const MasterScale m = scale_for(p, start_phi, xe0);
+  const MasterCurve m = master_for(p, start_phi, xe0, n_breaks);
   std::vector<double> coef;
-  linear_master(p, start_phi, ye0, xe0, degree, m, coef);
+  linear_master(p, start_phi, ye0, xe0, m, coef);
 
   Problem pr;
   pr.names = {"phi_J", "y_exponent", "x_exponent"};
   pr.start = {start_phi, ye0, xe0};
-  for (int k = 0; k <= degree; ++k) {
+  for (std::size_t k = 0; k < coef.size(); ++k) {
     pr.names.push_back(fmt::format("c{}", k));
     pr.start.push_back(coef[k]);
   }
@@ -184,24 +167,23 @@ nlohmann::json fit_collapse(const Table& table, const FitRequest& request) {
   pr.fixed[2] = !free_xe;
   pr.n_residuals = n;
   pr.eval = [&p, &m, np](const std::vector<double>& q, std::vector<double>& r, std::vector<double>* J) {
-    const std::vector<double> c(q.begin() + 3, q.end());
     r.assign(p.size(), 0.0);
     if (J) J->assign(p.size() * np, 0.0);
+    std::vector<double> B, dB;
     for (std::size_t i = 0; i < p.size(); ++i) {
       const double x = scaled_x(q[0], p.phi[i], p.ln_tau[i], q[2]);
-      const double t = m.t(x);
-      double dP = 0;
-      const double P = poly(c, t, &dP);
+      m.basis(x, B, &dB);
+      double P = 0, dP = 0;  // ln y of the master curve and its derivative in s
+      for (std::size_t k = 0; k < B.size(); ++k) P += q[3 + k] * B[k], dP += q[3 + k] * dB[k];
       const double s = p.sigma[i];
       r[i] = (p.ln_y[i] + q[1] * p.ln_tau[i] - P) / s;
       if (!J) continue;
       double* row = J->data() + i * np;
-      const double dr_dx = -dP * m.dt_dx(x) / s;
+      const double dr_dx = -dP * m.ds_dx(x) / s;
       row[0] = dr_dx * std::exp(-q[2] * p.ln_tau[i]);  // ∂x/∂φ_J = τ^{−x_exponent}
       row[1] = p.ln_tau[i] / s;
       row[2] = dr_dx * (-x * p.ln_tau[i]);            // ∂x/∂x_exponent = −x ln τ
-      double tk = 1;
-      for (std::size_t k = 3; k < np; ++k, tk *= t) row[k] = -tk / s;
+      for (std::size_t k = 0; k < B.size(); ++k) row[3 + k] = -B[k] / s;
     }
   };
   const Solution sol = solve(pr);
@@ -228,15 +210,16 @@ nlohmann::json fit_collapse(const Table& table, const FitRequest& request) {
   for (std::size_t i = 0; i < n; ++i) {
     const double x = scaled_x(sol.value[0], p.phi[i], p.ln_tau[i], sol.value[2]);
     xmin = std::min(xmin, x), xmax = std::max(xmax, x);
-    const double d = p.ln_y[i] + sol.value[1] * p.ln_tau[i] - poly(c, m.t(x), nullptr);
+    const double d = p.ln_y[i] + sol.value[1] * p.ln_tau[i] - m.ln_y(c, x);
     ss += d * d;
   }
   // Collapse quality: the rms scatter of ln(scaled y) about the master curve, i.e. the
   // typical fractional distance of a point from the master curve.
   out["collapse_quality"] = {{"rms_ln_residual", std::sqrt(ss / n)}, {"chi2_dof", sol.chi2_dof()}};
-  out["master_curve"] = {{"form", "ln y = sum_k c_k t^k, t = (asinh(x/x0) - s_mid)/s_half"},
-                         {"degree", degree}, {"x0", m.x0}, {"s_mid", m.s_mid},
-                         {"s_half", m.s_half}, {"coefficients", c}, {"x_range", {xmin, xmax}}};
+  out["master_curve"] = {
+      {"form", "ln y = cubic B-spline in s = asinh(x/x0) on uniform breakpoints, linear beyond them"},
+      {"x0", m.x0()}, {"breakpoints", m.breakpoints()}, {"coefficients", c},
+      {"x_range", {xmin, xmax}}};
   out["n_points"] = n;
   out["n_tau"] = taus.size();
   out["tau_values"] = std::vector<double>(taus.begin(), taus.end());
@@ -248,26 +231,23 @@ nlohmann::json fit_collapse(const Table& table, const FitRequest& request) {
 
 namespace {
 
-MasterScale scale_of(const nlohmann::json& r) {
+MasterCurve master_of(const nlohmann::json& r) {
   const auto& mc = r.at("master_curve");
-  MasterScale m;
-  m.x0 = mc.at("x0").get<double>();
-  m.s_mid = mc.at("s_mid").get<double>();
-  m.s_half = mc.at("s_half").get<double>();
-  return m;
+  const auto br = mc.at("breakpoints").get<std::vector<double>>();
+  return MasterCurve(mc.at("x0").get<double>(), br.front(), br.back(), static_cast<int>(br.size()));
 }
 
 }  // namespace
 
 std::string collapse_plot_csv(const nlohmann::json& r, int samples) {
-  const MasterScale m = scale_of(r);
+  const MasterCurve m = master_of(r);
   const auto c = r.at("master_curve").at("coefficients").get<std::vector<double>>();
   const double lo = r.at("master_curve").at("x_range").at(0).get<double>();
   const double hi = r.at("master_curve").at("x_range").at(1).get<double>();
   std::string csv = "x,master\n";
   for (int i = 0; i < samples; ++i) {
     const double x = lo + (hi - lo) * i / std::max(samples - 1, 1);
-    csv += fmt::format("{},{}\n", x, std::exp(poly(c, m.t(x), nullptr)));
+    csv += fmt::format("{},{}\n", x, std::exp(m.ln_y(c, x)));
   }
   return csv;
 }
@@ -279,7 +259,7 @@ std::vector<CollapsedPoint> collapsed_table(const Table& table, const FitRequest
   FitRequest q = request;
   q.window = std::make_pair(r.at("window").at(0).get<double>(), r.at("window").at(1).get<double>());
   const Points p = read_points(table, q, r.at("columns").at("y").get<std::string>());
-  const MasterScale m = scale_of(r);
+  const MasterCurve m = master_of(r);
   const auto c = r.at("master_curve").at("coefficients").get<std::vector<double>>();
   const double phi_J = r.at("phi_J").at("value").get<double>();
   const double ye = r.at("y_exponent").at("value").get<double>();
@@ -293,7 +273,7 @@ std::vector<CollapsedPoint> collapsed_table(const Table& table, const FitRequest
     const double f = std::exp(ye * p.ln_tau[i]);
     cp.y = p.y[i] * f;
     cp.y_err = p.err[i] * f;
-    cp.master = std::exp(poly(c, m.t(cp.x), nullptr));
+    cp.master = std::exp(m.ln_y(c, cp.x));
     out.push_back(cp);
   }
   return out;

@@ -2,11 +2,9 @@
 // The τ_c* scaling collapse (section 3.3, figure scale_P_eta): P* τ_c*^{4/5} and η* τ_c*^{6/5}
 // as functions of (φ_J − φ)/τ_c*^{2/5} fall on one master curve. φ_J (and, with
 // --free-exponents, the exponents) are found by minimising the residual of all scaled points
-// to a smooth master curve fitted jointly with them:
-//   ln y = Σ_k c_k t^k,  t = (asinh(x/x0) − s_mid)/s_half,
-// asinh because the master curve is smooth through x = 0 (φ = φ_J at finite τ_c*) and a
-// power law (ln y ∝ −2 ln x for P*) at large x, where asinh(x) ≈ ln 2x. The degree is chosen
-// by BIC. Residuals are in ln y with σ(ln y) = σ_y/y.
+// to a smooth master curve fitted jointly with them: ln y as a cubic B-spline in
+// s = asinh(x/x0) (master_curve.hpp), its number of breakpoints chosen by BIC at the start.
+// Residuals are in ln y with σ(ln y) = σ_y/y. Points with y ≤ 0 are dropped (no logarithm).
 
 #include <string>
 

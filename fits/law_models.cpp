@@ -26,10 +26,10 @@ std::optional<LawModel> law_model(const std::string& name) {
   static const std::vector<LawModel> models = {
       {"P_d", "phi_max", {{"P_star", "A", 1}}, false, A::lowest},             // eq. Pd:eq
       {"eta_d", "phi_max", {{"eta_star", "B", 1}}, false, A::lowest},         // eq. etad:eq
-      {"P_J", "phi_J", {{"P_star", "a", 2}}, false, A::prefer_highest},       // eq. scaling:P
-      {"eta_J", "phi_J", {{"eta_star", "b", 3}}, false, A::prefer_highest},   // eq. scaling:eta
-      {"power_law", "phi_c", {{"P_star", "c", 1}}, true, A::prefer_highest},
-      {"P_J+eta_J", "phi_J", {{"P_star", "a", 2}, {"eta_star", "b", 3}}, false, A::prefer_highest},
+      {"P_J", "phi_J", {{"P_star", "a", 2}}, false, A::highest},       // eq. scaling:P
+      {"eta_J", "phi_J", {{"eta_star", "b", 3}}, false, A::highest},   // eq. scaling:eta
+      {"power_law", "phi_c", {{"P_star", "c", 1}}, true, A::highest},
+      {"P_J+eta_J", "phi_J", {{"P_star", "a", 2}, {"eta_star", "b", 3}}, false, A::highest},
       {"P_d+eta_d", "phi_max", {{"P_star", "A", 1}, {"eta_star", "B", 1}}, false, A::lowest},
   };
   for (const auto& m : models)

@@ -24,7 +24,7 @@ struct LawModel {
   std::string critical;   ///< phi_max, phi_J, phi_c
   std::vector<LawBranch> branches;
   bool free_exponent = false;
-  WindowAnchor anchor = WindowAnchor::prefer_highest;
+  WindowAnchor anchor = WindowAnchor::highest;
 };
 
 /// The model called `name`, or nothing.

@@ -137,7 +137,7 @@ DivergenceFit fit_divergence(const DivergenceSpec& spec, const std::map<std::str
   const double span = std::max(hi_x - lo_x, 1e-3);
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> p = pr.start, best_p = pr.start;
-  const int steps = pr.fixed[0] ? 1 : 241;
+  const int steps = pr.fixed[0] ? 1 : 121;  // ~24 per decade
   for (int k = 0; k < steps; ++k) {
     if (!pr.fixed[0]) p[0] = hi_x + span * std::pow(10.0, -4.0 + 5.0 * k / (steps - 1));
     fill_linear(spec, l, pr.fixed, p);

@@ -25,7 +25,8 @@ WindowChoice choose_window(const std::vector<double>& xs, std::size_t min_points
   std::vector<std::tuple<std::size_t, std::size_t, std::size_t>> cands;
   for (std::size_t i = 0; i < u.size(); ++i) {
     if (anchor == WindowAnchor::lowest && i > 0) break;
-    for (std::size_t j = i; j < u.size(); ++j) {
+    const std::size_t j0 = anchor == WindowAnchor::highest && u.size() > 4 ? u.size() - 4 : i;
+    for (std::size_t j = std::max(i, j0); j < u.size(); ++j) {
       const std::size_t n = count(u[i], u[j]);
       if (n >= min_points) cands.emplace_back(n, i, j);
     }
@@ -56,7 +57,8 @@ WindowChoice choose_window(const std::vector<double>& xs, std::size_t min_points
                                min_points, window_p_min, best.candidates_tried));
   best.rule = fmt::format(
       "automatic: the largest {} window with p(chi2) >= {} ({} windows tried)",
-      anchor == WindowAnchor::lowest ? "window from the lowest density" : "contiguous window (ties: highest densities)",
+      anchor == WindowAnchor::lowest ? "window from the lowest density"
+                                     : "window ending at one of the 4 highest densities",
       window_p_min, best.candidates_tried);
   return best;
 }

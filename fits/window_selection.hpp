@@ -2,8 +2,11 @@
 // Automatic fit windows: the −1 law holds away from φ_J and the OH law near it, so a model
 // is fitted only where it holds. The rule: the largest contiguous window (most points) whose
 // fit is acceptable, p(χ², dof) ≥ 0.01. For the −1 laws the window must start at the lowest
-// density (they describe the approach from below); for the OH laws any contiguous window is a
-// candidate and, among equally large ones, the one at the highest densities wins.
+// density (they describe the approach from below); for the OH laws it must end at one of the
+// four highest densities (it describes the approach to φ_J; up to three top points may be
+// left out, e.g. a plateau at φ ≥ φ_J) and, among equally large ones, the highest wins.
+// Without that anchor the OH law, with a far-away φ_J, can mimic the −1 law over the many
+// low-density points and win on size.
 
 #include <cstddef>
 #include <functional>
@@ -15,7 +18,7 @@ namespace jamflow::fits {
 
 enum class WindowAnchor {
   lowest,          ///< windows [x_0, x_j]
-  prefer_highest,  ///< any [x_i, x_j]; ties go to higher densities
+  highest,         ///< [x_i, x_j] with x_j among the 4 highest; ties go to higher densities
 };
 
 struct WindowChoice {

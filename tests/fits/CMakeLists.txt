@@ -1,2 +1,9 @@
-# Suites of jamflow_fits. Synthetic data come from gsl_rng with fixed seeds (synthetic.hpp).
-jamflow_test(test_fits_theory SOURCES test_theory.cpp LIBS jamflow_fits LABELS fits TIMEOUT 60)
+# Suites of jamflow_fits. Synthetic data come from gsl_rng with fixed seeds (synthetic.hpp),
+# so every run sees the same numbers; tolerances are statistical (3σ, binomial, χ² quantiles).
+set(FITS_TEST_LIBS jamflow_fits GSL::gsl fmt::fmt)
+jamflow_test(test_fits_theory SOURCES test_theory.cpp LIBS ${FITS_TEST_LIBS} LABELS fits TIMEOUT 60)
+jamflow_test(test_fits_models SOURCES test_models.cpp LIBS ${FITS_TEST_LIBS} LABELS fits TIMEOUT 60)
+jamflow_test(test_fits_coverage SOURCES test_coverage.cpp LIBS ${FITS_TEST_LIBS} LABELS fits TIMEOUT 120)
+jamflow_test(test_fits_window SOURCES test_window.cpp LIBS ${FITS_TEST_LIBS} LABELS fits TIMEOUT 60)
+jamflow_test(test_fits_collapse SOURCES test_collapse.cpp LIBS ${FITS_TEST_LIBS} LABELS fits TIMEOUT 60)
+jamflow_test(test_fits_crossover SOURCES test_crossover.cpp LIBS ${FITS_TEST_LIBS} LABELS fits TIMEOUT 120)
