@@ -10,6 +10,7 @@ namespace jamflow::sim {
 PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track) {
   const int n = s.N;
   const double h = 0.5 * dt, g = s.gamma_dot;
+  const int threads = s.threads;
   double* __restrict x = s.x.data();
   double* __restrict y = s.y.data();
   double* __restrict vx = s.vx.data();
@@ -19,7 +20,7 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
   double* __restrict ux = s.ux.data();
   double* __restrict uy = s.uy.data();
   double drift2 = 0;
-#pragma omp simd reduction(max : drift2)
+#pragma omp parallel for simd reduction(max : drift2) num_threads(threads) if (threads > 1)
   for (int k = 0; k < n; ++k) {
     vx[k] += h * fx[k];
     vy[k] += h * fy[k];
@@ -31,6 +32,7 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
     drift2 = std::max(drift2, ux[k] * ux[k] + uy[k] * uy[k]);
   }
   s.offset = advance_offset(s.offset, g, s.L, dt);
+#pragma omp parallel for num_threads(threads) if (threads > 1)
   for (int k = 0; k < n; ++k) wrap_into_box(s, k);
   s.list.strain_since_build += g * dt;
   s.list.max_drift2 = std::max(s.list.max_drift2, drift2);
@@ -41,7 +43,7 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
   const double* __restrict fy2 = s.fy.data();
   double* __restrict vx2 = s.vx.data();
   double* __restrict vy2 = s.vy.data();
-#pragma omp simd
+#pragma omp parallel for simd num_threads(threads) if (threads > 1)
   for (int k = 0; k < n; ++k) {
     vx2[k] += h * fx2[k];
     vy2[k] += h * fy2[k];

@@ -11,8 +11,10 @@
 namespace jamflow::sim {
 namespace {
 
+/// Pairs [begin, end) of the list, forces added into fx, fy.
 template <bool Virial, bool Track>
-PairSums pair_loop(State& s, const SpringDashpot& law) {
+PairSums pair_range(State& s, const SpringDashpot& law, std::size_t begin, std::size_t end, double* __restrict fx,
+                    double* __restrict fy) {
   PairSums sums;
   const double L = s.L, inv_L = 1.0 / L, offset = s.offset, shear_velocity = s.gamma_dot * s.L;
   const double zeta = law.zeta;
@@ -21,15 +23,10 @@ PairSums pair_loop(State& s, const SpringDashpot& law) {
   const double* __restrict vx = s.vx.data();
   const double* __restrict vy = s.vy.data();
   const double* __restrict diam = s.diameter.data();
-  double* __restrict fx = s.fx.data();
-  double* __restrict fy = s.fy.data();
   const std::int32_t* __restrict li = s.list.i.data();
   const std::int32_t* __restrict lj = s.list.j.data();
   std::uint8_t* __restrict touching = s.list.in_contact.data();
-  std::fill(fx, fx + s.N, 0.0);
-  std::fill(fy, fy + s.N, 0.0);
-  const std::size_t npairs = s.list.i.size();
-  for (std::size_t k = 0; k < npairs; ++k) {
+  for (std::size_t k = begin; k < end; ++k) {
     const int i = li[k], j = lj[k];
     const PairVector r = nearest_image(x[i], y[i], x[j], y[j], L, inv_L, offset);
     const double r2 = r.dx * r.dx + r.dy * r.dy;
@@ -63,6 +60,51 @@ PairSums pair_loop(State& s, const SpringDashpot& law) {
     } else if constexpr (Track) {
       touching[k] = 0;
     }
+  }
+  return sums;
+}
+
+template <bool Virial, bool Track>
+PairSums pair_loop(State& s, const SpringDashpot& law) {
+  const std::size_t npairs = s.list.i.size();
+  const int chunks = s.threads;
+  if (chunks <= 1) {
+    std::fill(s.fx.begin(), s.fx.end(), 0.0);
+    std::fill(s.fy.begin(), s.fy.end(), 0.0);
+    return pair_range<Virial, Track>(s, law, 0, npairs, s.fx.data(), s.fy.data());
+  }
+  // A fixed number of chunks (= threads), each with its own force buffer, reduced in chunk
+  // order: bit-identical for a given thread count whatever thread runs which chunk.
+  const std::size_t n = static_cast<std::size_t>(s.N);
+  s.thread_fx.resize(n * chunks);
+  s.thread_fy.resize(n * chunks);
+  std::vector<PairSums> part(chunks);
+#pragma omp parallel for schedule(static, 1) num_threads(chunks)
+  for (int c = 0; c < chunks; ++c) {
+    double* bx = s.thread_fx.data() + c * n;
+    double* by = s.thread_fy.data() + c * n;
+    std::fill(bx, bx + n, 0.0);
+    std::fill(by, by + n, 0.0);
+    part[c] = pair_range<Virial, Track>(s, law, npairs * c / chunks, npairs * (c + 1) / chunks, bx, by);
+  }
+  double* __restrict fx = s.fx.data();
+  double* __restrict fy = s.fy.data();
+  const double* __restrict bx = s.thread_fx.data();
+  const double* __restrict by = s.thread_fy.data();
+#pragma omp parallel for simd num_threads(chunks)
+  for (std::size_t k = 0; k < n; ++k) {
+    double ax = 0, ay = 0;
+    for (int c = 0; c < chunks; ++c) ax += bx[c * n + k], ay += by[c * n + k];
+    fx[k] = ax;
+    fy[k] = ay;
+  }
+  PairSums sums;
+  for (const PairSums& p : part) {
+    sums.virial_trace += p.virial_trace;
+    sums.virial_xy += p.virial_xy;
+    sums.contacts += p.contacts;
+    sums.new_contacts += p.new_contacts;
+    if (p.worst_overlap > sums.worst_overlap) sums.worst_overlap = p.worst_overlap, sums.worst_particle = p.worst_particle;
   }
   return sums;
 }

@@ -27,7 +27,7 @@ const char* stage_name(Stage s) { return s == Stage::equilibrate ? "equilibrate"
 
 RunOutcome run(const Parameters& p, const RunOptions& options) { return run_counted(p, options, nullptr); }
 
-RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* work_out) {
+RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* work_out, long long stop_at_step) {
   const auto t_start = Clock::now();
   const Derived d = derive(p);
   const nlohmann::json pj = parameters_to_json(p);
@@ -54,6 +54,7 @@ RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* w
     initial_forces(c.state, law, flags.collisions);
   }
   State& s = c.state;
+  s.threads = p.threads;
   Sampler& sampler = c.sampler;
   RunClock& clock = c.clock;
 
@@ -104,7 +105,7 @@ RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* w
       clock.sample_steps = 0;
       sampler.new_contacts = 0;
     }
-    if (o.stop_signal && o.stop_signal->load()) {
+    if ((o.stop_signal && o.stop_signal->load()) || clock.sheared_steps == stop_at_step) {
       checkpoint_now();
       if (work_out) *work_out = sampler.work;
       return {RunStatus::interrupted, {}};

@@ -28,6 +28,8 @@ struct State {
   std::vector<double> ux, uy;  ///< non-affine displacement since the last list build
   std::vector<std::int32_t> id;  ///< original particle number (arrays are re-sorted by cell)
   NeighbourList list;
+  int threads = 1;  ///< OpenMP threads for the pair and integration loops (a parameter, not state)
+  std::vector<double> thread_fx, thread_fy;  ///< per-chunk force buffers when threads > 1
 
   void resize(int n) {
     N = n;

@@ -1,1 +1,13 @@
-# Suites of jamflow_sim are added here with jamflow_test(...).
+# The engine's suites (issue 3). Fast ones run in CI; the stiff near-rigid run is "long".
+jamflow_test(test_sim_parameters SOURCES test_parameters.cpp LIBS jamflow_sim LABELS sim)
+jamflow_test(test_sim_collisions SOURCES test_binary_collision.cpp LIBS jamflow_sim LABELS sim)
+jamflow_test(test_sim_lees_edwards SOURCES test_lees_edwards.cpp LIBS jamflow_sim GSL::gsl LABELS sim)
+jamflow_test(test_sim_stress SOURCES test_stress.cpp LIBS jamflow_sim LABELS sim)
+jamflow_test(test_sim_conservation SOURCES test_conservation.cpp LIBS jamflow_sim GSL::gsl LABELS sim)
+jamflow_test(test_sim_block_average SOURCES test_block_average.cpp LIBS jamflow_sim GSL::gsl LABELS sim)
+jamflow_test(test_sim_run SOURCES test_run.cpp LIBS jamflow_sim jamflow_hdf5 LABELS sim)
+jamflow_test(test_sim_threads SOURCES test_threads.cpp LIBS jamflow_sim LABELS sim)
+jamflow_test(test_sim_cli SOURCES test_cli_sim.cpp LIBS jamflow_sim LABELS sim)
+jamflow_test(test_sim_near_rigid SOURCES test_near_rigid_limit.cpp LIBS jamflow_sim LABELS sim)
+# The τ_c* = 1.11e-4 case needs ten times the steps per strain: label it "long".
+jamflow_test(test_sim_near_rigid_long SOURCES test_near_rigid_limit_long.cpp LIBS jamflow_sim LABELS long TIMEOUT 1800)

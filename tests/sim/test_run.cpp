@@ -1,0 +1,194 @@
+// Whole runs: checkpoint/restart bit-exactness, checkpoint rotation, measure omissions skip
+// work, failure detection, result.h5 read-back, continuation start.
+
+#include <gtest/gtest.h>
+
+#include <hdf5.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "sim/failure_check.hpp"
+#include "sim/hdf5_file.hpp"
+#include "sim/run_internal.hpp"
+
+using namespace jamflow::sim;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    char tmpl[] = "/tmp/jamflow-sim-test-XXXXXX";
+    path = mkdtemp(tmpl);
+  }
+  ~TempDir() { fs::remove_all(path); }
+  RunFiles files() const {
+    return {path / "checkpoint.h5", path / "checkpoint.prev.h5", path / "result.h5", {}};
+  }
+};
+
+Parameters small_run(const nlohmann::json& extra = nlohmann::json::object()) {
+  nlohmann::json j = {{"N", 160}, {"phi", 0.80}, {"e", 0.9}, {"tau_c", 5e-3}, {"strain_equil", 0.3},
+                      {"strain_sample", 0.6}, {"sample_every", 7}};
+  j.update(extra);
+  return parameters_from_json(j);
+}
+
+/// The summary without what a stopwatch decides.
+nlohmann::json physics(nlohmann::json s) {
+  s.erase("wall_s");
+  s.erase("particle_steps_per_s");
+  return s;
+}
+
+std::vector<double> dataset(const fs::path& file, const std::string& name) {
+  h5::Handle f = h5::open_file(file);
+  return h5::read_doubles(f.id(), name);
+}
+
+}  // namespace
+
+TEST(Checkpoint, InterruptedAndResumedRunIsBitIdentical) {
+  const Parameters p = small_run({{"measure", {"stress", "temperature", "contacts", "collisions", "profile"}}});
+  TempDir a, b;
+  RunOptions oa;
+  oa.files = a.files();
+  const RunOutcome whole = run(p, oa);
+  ASSERT_EQ(whole.status, RunStatus::done);
+
+  RunOptions ob;
+  ob.files = b.files();
+  const long long steps = whole.summary["steps"].get<long long>();
+  const long long equil = steps / 4, sampling = steps * 3 / 4 + 3;  // one stop in each stage
+  EXPECT_EQ(run_counted(p, ob, nullptr, equil).status, RunStatus::interrupted);
+  ASSERT_TRUE(fs::exists(ob.files.checkpoint));
+  EXPECT_EQ(run_counted(p, ob, nullptr, sampling).status, RunStatus::interrupted);
+  EXPECT_TRUE(fs::exists(ob.files.checkpoint_prev));  // rotated
+  const RunOutcome resumed = run(p, ob);
+  ASSERT_EQ(resumed.status, RunStatus::done);
+
+  EXPECT_EQ(physics(resumed.summary).dump(), physics(whole.summary).dump());
+  for (const char* series : {"series/T", "series/P", "series/S", "series/Z", "series/collision_rate",
+                             "final_state/x", "final_state/vx", "profile/u"}) {
+    const auto x = dataset(oa.files.result, series), y = dataset(ob.files.result, series);
+    ASSERT_EQ(x.size(), y.size()) << series;
+    EXPECT_EQ(0, std::memcmp(x.data(), y.data(), x.size() * sizeof(double))) << series;
+  }
+}
+
+TEST(Checkpoint, FallsBackToThePreviousWhenTheNewestIsUnreadable) {
+  const Parameters p = small_run();
+  TempDir a, b;
+  RunOptions oa, ob;
+  oa.files = a.files();
+  ob.files = b.files();
+  const RunOutcome whole = run(p, oa);
+  run_counted(p, ob, nullptr, 400);
+  run_counted(p, ob, nullptr, 800);
+  {  // a torn newest checkpoint
+    std::ofstream f(ob.files.checkpoint, std::ios::trunc);
+    f << "not an HDF5 file";
+  }
+  const RunOutcome resumed = run(p, ob);  // continues from step 400
+  EXPECT_EQ(physics(resumed.summary).dump(), physics(whole.summary).dump());
+}
+
+TEST(Checkpoint, StopSignalInterruptsAndCheckpointsWithTheSignal) {
+  const Parameters p = small_run();
+  TempDir a;
+  RunOptions o;
+  o.files = a.files();
+  std::atomic<int> stop{15};
+  o.stop_signal = &stop;
+  const RunOutcome r = run(p, o);
+  EXPECT_EQ(r.status, RunStatus::interrupted);
+  EXPECT_TRUE(r.summary.is_null() || r.summary.empty());
+}
+
+TEST(Measure, OmittedMeasurementsSkipTheirWork) {
+  WorkCounters all, some;
+  const RunOutcome full =
+      run_counted(small_run({{"measure", {"stress", "temperature", "contacts", "collisions", "profile", "snapshots"}}}),
+                  {}, &all);
+  const RunOutcome light = run_counted(small_run({{"measure", {"temperature"}}}), {}, &some);
+  const long long samples = static_cast<long long>(full.summary["strain_sampled"].get<double>() /
+                                                    (derive(small_run()).gamma_dot * 0.2 * 7) + 1e-6);
+  EXPECT_NEAR(all.virial_evaluations, samples, 1);  // the virial only on sampling steps
+  EXPECT_EQ(all.tracked_steps, full.summary["steps"].get<long long>());
+  EXPECT_EQ(all.profile_samples, all.virial_evaluations);
+  EXPECT_GE(all.snapshots, 2);
+  EXPECT_EQ(some.virial_evaluations, 0);
+  EXPECT_EQ(some.tracked_steps, 0);
+  EXPECT_EQ(some.profile_samples, 0);
+  EXPECT_EQ(some.snapshots, 0);
+  EXPECT_EQ(some.kinetic_samples, all.kinetic_samples);
+  // Only what was measured is reported.
+  EXPECT_TRUE(light.summary.contains("T"));
+  for (const char* key : {"P_star", "eta_star", "Z", "collision_rate", "pressure", "omega"})
+    EXPECT_FALSE(light.summary.contains(key)) << key;
+}
+
+TEST(Failure, RunawayOverlapEndsTheRunWithADiagnostic) {
+  // Starting far too hot in a dense packing drives overlaps beyond 0.3 σ within a few steps.
+  const Parameters p = small_run({{"phi", 0.9}, {"initial_temperature", 0.5}});
+  const RunOutcome r = run(p, {});
+  ASSERT_EQ(r.status, RunStatus::failed);
+  EXPECT_EQ(r.summary["status"], "failed");
+  const auto& f = r.summary["failure"];
+  EXPECT_EQ(f["quantity"], "overlap");
+  EXPECT_GT(f["value"].get<double>(), max_overlap_ratio);
+  EXPECT_GE(f["step"].get<long long>(), 1);
+  EXPECT_GE(f["particle"].get<int>(), 0);
+  EXPECT_LT(f["particle"].get<int>(), p.N);
+  EXPECT_FALSE(r.summary.contains("P_star"));
+}
+
+TEST(Failure, NonFiniteStateIsFound) {
+  State s;
+  s.resize(5);
+  s.id = {4, 3, 2, 1, 0};
+  s.vy[2] = std::nan("");
+  const auto f = non_finite(s, 17);
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->particle, 2);
+  EXPECT_EQ(f->quantity, "vy");
+  EXPECT_EQ(f->step, 17);
+  EXPECT_FALSE(non_finite(State{}, 0).has_value());
+}
+
+TEST(Result, ProfileAndSnapshotsReadBack) {
+  const Parameters p = small_run({{"measure", {"temperature", "profile", "snapshots"}}});
+  TempDir a;
+  RunOptions o;
+  o.files = a.files();
+  ASSERT_EQ(run(p, o).status, RunStatus::done);
+  const ResultData r = read_result(o.files.result);
+  EXPECT_EQ(r.parameters, parameters_to_json(p));
+  EXPECT_NEAR(r.L, derive(p).L, 1e-12);
+  ASSERT_TRUE(r.profile.has_value());
+  ASSERT_EQ(r.profile->y.size(), 20u);
+  // The imposed and sustained mean flow: u(y) ≈ γ̇ y. The outer bins lean on the boundary.
+  const double g = derive(p).gamma_dot;
+  for (std::size_t b = 0; b < 20; ++b) EXPECT_NEAR(r.profile->u[b], g * r.profile->y[b], 0.35 * g * r.L / 2) << b;
+  EXPECT_GT(r.profile->u[19], r.profile->u[0]);
+  ASSERT_GE(r.snapshots.size(), 2u);
+  EXPECT_EQ(r.snapshots[0].x.size(), static_cast<std::size_t>(p.N));
+  EXPECT_LT(r.snapshots.front().strain, r.snapshots.back().strain);
+  EXPECT_THROW(read_result(a.path / "missing.h5"), std::runtime_error);
+}
+
+TEST(Result, FinalStateStartsAContinuationRun) {
+  const Parameters p = small_run();
+  TempDir a, b;
+  RunOptions oa;
+  oa.files = a.files();
+  ASSERT_EQ(run(p, oa).status, RunStatus::done);
+  RunOptions ob;
+  ob.files = b.files();
+  ob.files.initial_state = oa.files.result;
+  const RunOutcome r = run(small_run({{"phi", 0.81}, {"predecessor", "abc"}}), ob);
+  EXPECT_EQ(r.status, RunStatus::done);
+  EXPECT_EQ(r.summary["parameters"]["predecessor"], "abc");
+}
