@@ -7,3 +7,8 @@ jamflow_test(test_fits_coverage SOURCES test_coverage.cpp LIBS ${FITS_TEST_LIBS}
 jamflow_test(test_fits_window SOURCES test_window.cpp LIBS ${FITS_TEST_LIBS} LABELS fits TIMEOUT 60)
 jamflow_test(test_fits_collapse SOURCES test_collapse.cpp LIBS ${FITS_TEST_LIBS} LABELS fits TIMEOUT 60)
 jamflow_test(test_fits_crossover SOURCES test_crossover.cpp LIBS ${FITS_TEST_LIBS} LABELS fits TIMEOUT 120)
+jamflow_test(test_fits_failures SOURCES test_failures.cpp LIBS ${FITS_TEST_LIBS} LABELS fits TIMEOUT 60)
+jamflow_test(test_fits_table SOURCES test_table.cpp LIBS ${FITS_TEST_LIBS} LABELS fits TIMEOUT 60)
+# Whole-command test of `jamflow fit`: needs the executable.
+jamflow_test(test_fits_cmd SOURCES test_cmd_fit.cpp LIBS ${FITS_TEST_LIBS} nlohmann_json::nlohmann_json LABELS fits TIMEOUT 60)
+add_dependencies(test_fits_cmd jamflow)
