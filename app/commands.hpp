@@ -22,8 +22,22 @@ struct RunOptions {
   std::string executor = "local";
   bool retry_failed = false;
   std::vector<std::string> slurm_opts;
+  bool rerun_stale = false;          ///< recompute runs of another engine version
+  bool no_wait = false;              ///< slurm: submit and return without waiting
 };
 int cmd_run(const RunOptions& o);
+
+/// Hidden `jamflow worker`: executes runs of a workspace (local child processes, SLURM tasks).
+struct WorkerOptions {
+  std::string workspace = "workspace";
+  std::vector<std::string> run_ids;
+  std::string task_list;             ///< SLURM: tasks.txt, one line of run ids per task
+  int task_index = -1;
+  double checkpoint_interval_s = 300;
+  bool retry_failed = false;
+  bool rerun_stale = false;
+};
+int cmd_worker(const WorkerOptions& o);
 
 struct PlanOptions {
   std::string campaign_file;

@@ -52,6 +52,20 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"local", "slurm"}));
   run_cmd->add_flag("--retry-failed", run.retry_failed, "Rerun runs that failed");
   run_cmd->add_option("--slurm-opt", run.slurm_opts, "Extra sbatch option line (repeatable)");
+  run_cmd->add_flag("--rerun-stale", run.rerun_stale, "Recompute runs made by another engine version");
+  run_cmd->add_flag("--no-wait", run.no_wait, "slurm: submit the array and return without waiting");
+
+  // Hidden: what `run` starts per run and what SLURM array tasks execute.
+  WorkerOptions worker;
+  auto* worker_cmd = app.add_subcommand("worker", "Internal: execute runs of a workspace");
+  worker_cmd->group("");
+  worker_cmd->add_option("runs", worker.run_ids, "Run ids");
+  worker_cmd->add_option("--workspace", worker.workspace, "Workspace directory")->capture_default_str();
+  worker_cmd->add_option("--task-list", worker.task_list, "File with one line of run ids per array task");
+  worker_cmd->add_option("--task-index", worker.task_index, "Line of --task-list to execute");
+  worker_cmd->add_option("--checkpoint-interval", worker.checkpoint_interval_s, "Wall seconds between checkpoints");
+  worker_cmd->add_flag("--retry-failed", worker.retry_failed, "Rerun failed runs");
+  worker_cmd->add_flag("--rerun-stale", worker.rerun_stale, "Rerun stale runs");
 
   PlanOptions plan;
   auto* plan_cmd = app.add_subcommand("plan", "Dry run: runs to create, runs present, estimated cost");
@@ -123,6 +137,7 @@ int main(int argc, char** argv) {
 
   if (*sim_cmd) return cmd_sim(sim);
   if (*run_cmd) return cmd_run(run);
+  if (*worker_cmd) return cmd_worker(worker);
   if (*plan_cmd) return cmd_plan(plan);
   if (*status_cmd) return cmd_status(status);
   if (*table_cmd) return cmd_table(table);

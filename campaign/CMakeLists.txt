@@ -1,5 +1,24 @@
 add_library(jamflow_campaign
-  campaign_stub.cpp)
+  atomic_file.cpp
+  campaign_loader.cpp
+  execute.cpp
+  local_executor.cpp
+  plan.cpp
+  problems.cpp
+  run_identity.cpp
+  run_lock.cpp
+  run_resolution.cpp
+  run_state.cpp
+  sha256.cpp
+  slurm_executor.cpp
+  slurm_queue.cpp
+  status.cpp
+  sweep_expansion.cpp
+  table_csv.cpp
+  worker.cpp
+  workspace_index.cpp
+  workspace_reader.cpp
+  workspace_writer.cpp)
 target_include_directories(jamflow_campaign PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(jamflow_campaign
   PUBLIC jamflow_sim nlohmann_json::nlohmann_json jamflow_options

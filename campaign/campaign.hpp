@@ -84,13 +84,45 @@ std::string table_csv(const WorkspaceReader& ws, const std::string& campaign_nam
 struct ExecuteOptions {
   int jobs = 1;
   std::string executor = "local";  ///< "local" | "slurm"
-  bool retry_failed = false;
+  bool retry_failed = false;       ///< rerun failed (and corrupt) runs from scratch
   std::vector<std::string> slurm_opts;
+  bool rerun_stale = false;        ///< rerun runs computed by another engine version
+  bool wait = true;                ///< slurm: wait until the submitted array has left the queue
+  /// The `jamflow` executable whose `worker` subcommand runs each run (default: this process's
+  /// own executable, /proc/self/exe).
+  std::filesystem::path jamflow_binary;
 };
 
 /// Runs every run of the campaigns that is not done (resuming from checkpoints). Returns the
 /// process exit code: 0 all done, 1 some run failed, 130/143 interrupted by SIGINT/SIGTERM.
 int execute(const std::vector<Campaign>& campaigns, const std::filesystem::path& workspace,
             const ExecuteOptions& options);
+
+/// The hidden `jamflow worker` subcommand: runs the given runs of a workspace one after the
+/// other in this process, each under its lock (what local child processes and SLURM array
+/// tasks execute). Returns 0 all done or skipped, 1 a run failed or is blocked by a failed
+/// predecessor, 75 a run was locked by another process, 130/143 interrupted (checkpointed).
+struct WorkerOptions {
+  std::filesystem::path workspace;
+  std::vector<std::string> run_ids;
+  std::filesystem::path task_list;  ///< SLURM: file with one line of run ids per array task
+  int task_index = -1;              ///< line of task_list (SLURM_ARRAY_TASK_ID)
+  double checkpoint_interval_s = 300;
+  bool retry_failed = false;
+  bool rerun_stale = false;
+};
+int run_worker(const WorkerOptions& options);
+
+/// `jamflow status`: counts by state and one row per run; polls the scheduler at most once
+/// (`squeue -t all`) when SLURM jobs are recorded in the workspace. Refreshes index.jsonl.
+nlohmann::json status_json(const std::filesystem::path& workspace);
+std::string status_text(const nlohmann::json& status);
+
+/// `jamflow plan`: what `run` would do, without writing anything.
+nlohmann::json plan_json(const std::vector<Campaign>& campaigns, const std::filesystem::path& workspace);
+std::string plan_text(const nlohmann::json& plan);
+
+/// One line per problem: "file: /pointer = value: message".
+std::string format_problem(const Problem& p);
 
 }  // namespace jamflow::campaign
