@@ -19,4 +19,8 @@ struct ReportOptions {
 /// report needs failed).
 int write_report(const ReportOptions& options);
 
+/// The fitted-values table (Markdown) of the report last written to `out`
+/// (OUT/fitted_values.md), which `reproduce-paper` prints at the end; empty if absent.
+std::string fitted_values_text(const std::filesystem::path& out);
+
 }  // namespace jamflow::reports
