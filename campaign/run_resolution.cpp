@@ -181,8 +181,13 @@ std::vector<RunSpec> resolve_runs(const nlohmann::json& c, ProblemList& pl) {
           resolved = resolve_parameters(changed);
         }
       } catch (const sim::ParameterError& e) {
-        const std::string msg = fmt::format("this sweep point is invalid: {}", e.what());
-        if (seen_messages.insert(msg).second) pl.add(c.contains("sweep") ? "/sweep" : "/base", raw, msg);
+        // Point at the key the engine refused where the campaign sets it.
+        const bool swept = point.contains(e.key);
+        const std::string ptr = !swept && base.contains(e.key) ? "/base/" + pointer_token(e.key)
+                                : c.contains("sweep")          ? std::string("/sweep")
+                                                               : std::string("/base");
+        if (seen_messages.insert(e.what()).second)
+          pl.add(ptr, ptr.rfind("/base/", 0) == 0 ? base[e.key] : raw, fmt::format("{} (in run {})", e.what(), raw.dump()));
         continue;
       }
       // A continuation chain is every run sharing the sweep point's other coordinates (and

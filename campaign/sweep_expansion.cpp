@@ -66,8 +66,19 @@ bool check_parameter_key(const std::string& key, const nlohmann::json& value, co
 
 bool check_parameter(const std::string& key, const nlohmann::json& value, const std::string& pointer,
                      ProblemList& problems) {
+  // One key on its own: type and range. The other keys are set where the engine's checks that
+  // involve several keys (dt < t_c/5, box larger than the contact range) cannot fire, so those
+  // are reported once, for the resolved run, instead of wrongly against a lone value.
+  static const sim::Parameters permissive = [] {
+    sim::Parameters p;
+    p.e = 1e-3;
+    p.phi = 0.01;
+    p.dt = 1e-4;
+    p.target_rel_error = 0;
+    return p;
+  }();
   try {
-    (void)sim::parameters_from_json(nlohmann::json{{key, value}});
+    (void)sim::parameters_from_json(nlohmann::json{{key, value}}, permissive);
     return true;
   } catch (const sim::ParameterError& e) {
     problems.add(pointer, value, reason_of(e));

@@ -1,1 +1,7 @@
-# Suites of jamflow_campaign are added here with jamflow_test(...).
+# Suites of jamflow_campaign. Unit suites first; whole-command suites (which start `jamflow`
+# and tiny engine runs) after; the SLURM end-to-end test starts a real single-node cluster.
+jamflow_test(campaign_unit_tests
+  SOURCES test_run_id.cpp test_expansion.cpp test_validation.cpp test_workspace.cpp
+  LIBS jamflow_campaign jamflow_sim jamflow_hdf5 fmt::fmt
+  LABELS campaign
+  TIMEOUT 120)
