@@ -47,19 +47,26 @@ SCALES = {
         "snap_strain": (0.5, 1.0),
         "checkpoint_interval_s": 30,
     },
-    # Minutes on two cores (budget in campaigns/README and docs/readme-reports.md).
+    # Minutes on two cores. Budget: 15 min x 2 cores at the engine's measured ~1e7
+    # particle-steps/s per core (jamflow sim, N = 512, phi = 0.84) is 1.8e10 particle-steps;
+    # these campaigns plan ~1.2e10, leaving room for preparation and a loaded machine.
+    # e = 0.9 (the exponents and phi_J) gets N = 512 and five tau_c*; the other e N = 256;
+    # the monodisperse sweeps N = 128 (the shear-band runs N = 512).
     "quick": {
-        "N_mono": 256, "N_poly": 512, "N_poly_e09": 512, "N_snap": 1024,
+        "N_mono": 128, "N_poly": 256, "N_poly_e09": 512, "N_snap": 512,
         "tau_mono": [1.11e-3, 3.51e-4, 1.11e-4], "tau_stiff": 1.11e-4,
-        "tau_poly": [1.11e-3, 3.51e-4, 1.11e-4], "tau_wide": [1.11e-3, 1.11e-4],
-        "phi_mono": [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.65, 0.7, 0.72, 0.75, 0.8, 0.85, 0.9],
-        "phi_poly": [0.7, 0.75, 0.78, 0.8, 0.81, 0.82, 0.825, 0.83, 0.835, 0.84, 0.845, 0.85, 0.855],
-        "phi_wide": [0.2, 0.4, 0.5, 0.6, 0.7, 0.75, 0.78, 0.8, 0.82, 0.83, 0.84],
+        "tau_poly": [1.11e-3, 3.51e-4, 1.11e-4],
+        "tau_poly_e09": [1.11e-3, 6.24e-4, 3.51e-4, 1.97e-4, 1.11e-4],
+        "tau_wide": [1.11e-3, 1.11e-4],
+        "phi_mono": [0.1, 0.3, 0.5, 0.6, 0.65, 0.7, 0.72, 0.75, 0.8, 0.85],
+        "phi_poly": [0.7, 0.75, 0.78, 0.8, 0.815, 0.825, 0.835, 0.84, 0.845, 0.85],
+        "phi_wide": [0.2, 0.4, 0.6, 0.7, 0.75, 0.78, 0.8],
         "e_elastic": [0.99, 0.999, 0.9999], "e_poly": [0.1, 0.9, 0.99, 0.998],
         # softer runs are cheap per unit strain: give them longer averages
-        "strain": lambda tau, e: {1.11e-3: (3.0, 10.0), 3.51e-4: (2.0, 5.0)}.get(
-            tau, (2.0 if e >= 0.99 else 1.0, 2.0)),
-        "snap_strain": (5.0, 5.0),
+        "strain": lambda tau, e: (2.0, 8.0) if tau >= 1e-3 else (2.0, 5.0) if tau >= 5e-4 else
+                  (1.5, 4.0) if tau >= 3e-4 else (1.5, 2.5) if tau >= 1.5e-4 else
+                  (2.0 if e >= 0.99 else 1.0, 2.0),
+        "snap_strain": (3.0, 3.0),
         "checkpoint_interval_s": 60,
     },
     # The paper's parameters (section 3.1.3): for a cluster.
@@ -169,9 +176,9 @@ def figures(scale):
 
     # Bidisperse ("polydisperse") figures.
     poly = {"dispersity": "bi", "size_ratio": 0.5, "small_fraction": 0.8}
-    taus = s["tau_poly"]
     for e in s["e_poly"]:
         N = s["N_poly_e09"] if e == 0.9 else s["N_poly"]
+        taus = s.get("tau_poly_e09", s["tau_poly"]) if e == 0.9 else s["tau_poly"]
         base = dict(poly, N=N, e=e)
         figs = [f"P_eta_poly_e{e}"]
         if e == 0.9:
@@ -193,6 +200,11 @@ def figures(scale):
                 f"scalings separate. Runs shared by every figure of e = {e}.",
                 base, [("phi", s["phi_poly"]), ("tau_c", taus)], taus, [e])
 
+    # At reduced scales e = 0.9 runs with the N of P_eta_poly_e0.9 everywhere, so the figures
+    # below share its runs (the paper uses N = 2401 for them, 20000 only for e = 0.9's own).
+    n09 = [] if scale == "paper" or s["N_poly_e09"] == s["N_poly"] else [
+        {"where": {"e": 0.9}, "set": {"N": s["N_poly_e09"]}}]
+
     # P_eta_poly_wide: moderate densities, tau_c* 1.11e-3 and 1.11e-5, e = 0.9 and 0.99.
     tw = s["tau_wide"]
     axes = [("phi", s["phi_wide"]), ("tau_c", tw), ("e", [0.9, 0.99])]
@@ -203,7 +215,7 @@ def figures(scale):
         f"tau_c* = {', '.join(f'{t:g}' for t in tw)} (the paper's commented values are 1.11e-3 "
         f"and 1.11e-5). phi grid (not in the caption): {s['phi_wide'][0]} to "
         f"{s['phi_wide'][-1]}.",
-        dict(poly, N=s["N_poly"]), axes, tw, [0.9, 0.99])
+        dict(poly, N=s["N_poly"]), axes, tw, [0.9, 0.99], n09)
 
     # tauE/tauw and the phase diagram: every e at one stiff tau_c*.
     tau_t = 1.11e-5 if scale == "paper" else stiff
@@ -215,7 +227,7 @@ def figures(scale):
             f"{tau_t:g} (paper: 1.1e-5), e = {', '.join(map(str, s['e_poly']))}, phi grid as "
             "P_eta_poly_e*.",
             dict(poly, N=s["N_poly"], tau_c=tau_t),
-            [("phi", s["phi_poly"]), ("e", s["e_poly"])], [tau_t], s["e_poly"])
+            [("phi", s["phi_poly"]), ("e", s["e_poly"])], [tau_t], s["e_poly"], n09)
     out["phase"] = campaign(
         scale, "phase",
         f"Figure phase at {scale} scale: the (phi, e) plane with the crossover phi_x(e) between "
@@ -224,7 +236,7 @@ def figures(scale):
         f"{s['N_poly']}, e = {', '.join(map(str, s['e_poly']))}; the runs of P_eta_poly_e* at "
         "that tau_c* (the crossover fits use all tau_c* of those campaigns).",
         dict(poly, N=s["N_poly"], tau_c=stiff),
-        [("phi", s["phi_poly"]), ("e", s["e_poly"])], [stiff], s["e_poly"])
+        [("phi", s["phi_poly"]), ("e", s["e_poly"])], [stiff], s["e_poly"], n09)
     return out
 
 
