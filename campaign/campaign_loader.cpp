@@ -80,8 +80,8 @@ struct Loader {
     }
     std::ifstream in(file);
     if (!in) {
-      pl.add("/", nlohmann::json(), included_from.empty() ? "cannot read the file"
-                                                          : "cannot read the file (included from " + included_from + ")");
+      pl.add("/", nlohmann::json(), included_from.empty() ? std::string("cannot read the file")
+                                                          : fmt::format("cannot read the file (included from {})", included_from));
       return flush(pl);
     }
     std::stringstream text;
@@ -110,7 +110,7 @@ struct Loader {
     }
     for (const auto& [k, v] : j.items())
       if (std::find(top_keys.begin(), top_keys.end(), k) == top_keys.end())
-        pl.unknown_key("/" + pointer_token(k), k, v, top_keys,
+        pl.unknown_key(fmt::format("/{}", pointer_token(k)), k, v, top_keys,
                        is_parameter_key(k) ? "parameters belong in \"base\" or a sweep axis" : "");
     const bool has_include = j.contains("include");
     std::string name;
@@ -130,7 +130,7 @@ struct Loader {
     if (has_include) {
       for (const char* own : {"base", "sweep", "replicas", "overrides", "protocol", "continuation_axis"})
         if (j.contains(own))
-          pl.add(std::string("/") + own, j[own], "a file with \"include\" has no runs of its own");
+          pl.add(fmt::format("/{}", own), j[own], "a file with \"include\" has no runs of its own");
       const auto& inc = j["include"];
       if (!inc.is_array() || inc.empty() ||
           !std::all_of(inc.begin(), inc.end(), [](const auto& x) { return x.is_string(); })) {
@@ -153,8 +153,7 @@ struct Loader {
 
     Campaign c;
     c.name = name;
-    c.description = j.value("description", std::string());
-    if (!j.contains("description") || !j["description"].is_string()) c.description.clear();
+    if (j.contains("description") && j["description"].is_string()) c.description = j["description"].get<std::string>();
     c.file = file;
     c.source = j;
     c.run_controls = j.contains("run") && j["run"].is_object() ? j["run"] : nlohmann::json::object();
@@ -164,7 +163,7 @@ struct Loader {
     if (pl.problems().size() == before) {
       for (const auto& other : campaigns)
         if (other.name == c.name)
-          pl.add("/name", j["name"], "two campaigns are named \"" + c.name + "\" (the other in " + other.file.string() + ")");
+          pl.add("/name", j["name"], fmt::format("two campaigns are named \"{}\" (the other in {})", c.name, other.file.string()));
       campaigns.push_back(std::move(c));
     }
     flush(pl);

@@ -48,6 +48,7 @@ FileStamp stamp_of(const std::filesystem::path& dir) {
   if (::stat((dir / layout::summary).c_str(), &st) == 0) s.summary_mtime_ns = mtime_ns(st);
   if (s.summary_mtime_ns >= 0 && ::stat((dir / layout::result).c_str(), &st) == 0) s.result_size = st.st_size;
   if (s.summary_mtime_ns < 0 && ::stat((dir / layout::failure).c_str(), &st) == 0) s.failure_mtime_ns = mtime_ns(st);
+  if (::stat((dir / layout::params).c_str(), &st) == 0) s.params_size = st.st_size;
   return s;
 }
 

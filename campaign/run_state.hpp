@@ -18,6 +18,7 @@ struct FileStamp {
   std::int64_t summary_mtime_ns = -1;  ///< -1: absent
   std::int64_t result_size = -1;
   std::int64_t failure_mtime_ns = -1;
+  std::int64_t params_size = -1;  ///< a vanished or rewritten params.json is corruption
   bool operator==(const FileStamp&) const = default;
 };
 FileStamp stamp_of(const std::filesystem::path& run_dir);

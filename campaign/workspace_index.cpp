@@ -31,12 +31,12 @@ nlohmann::json to_json(const IndexEntry& e) {
           {"reason", e.reason},
           {"engine", e.engine},
           {"checkpoint", e.has_checkpoint},
-          {"stamp", {e.stamp.summary_mtime_ns, e.stamp.result_size, e.stamp.failure_mtime_ns}},
+          {"stamp", {e.stamp.summary_mtime_ns, e.stamp.result_size, e.stamp.failure_mtime_ns, e.stamp.params_size}},
           {"label", e.label}};
 }
 
 std::optional<IndexEntry> from_json(const nlohmann::json& j) {
-  if (!j.is_object() || !j.contains("id") || !j.contains("stamp") || !j["stamp"].is_array() || j["stamp"].size() != 3)
+  if (!j.is_object() || !j.contains("id") || !j.contains("stamp") || !j["stamp"].is_array() || j["stamp"].size() != 4)
     return std::nullopt;
   try {
     IndexEntry e;
@@ -46,7 +46,8 @@ std::optional<IndexEntry> from_json(const nlohmann::json& j) {
     e.reason = j.value("reason", std::string());
     e.engine = j.value("engine", std::string());
     e.has_checkpoint = j.value("checkpoint", false);
-    e.stamp = {j["stamp"][0].get<std::int64_t>(), j["stamp"][1].get<std::int64_t>(), j["stamp"][2].get<std::int64_t>()};
+    e.stamp = {j["stamp"][0].get<std::int64_t>(), j["stamp"][1].get<std::int64_t>(), j["stamp"][2].get<std::int64_t>(),
+               j["stamp"][3].get<std::int64_t>()};
     e.label = j.value("label", nlohmann::json::object());
     return e;
   } catch (const nlohmann::json::exception&) {

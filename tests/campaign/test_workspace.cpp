@@ -1,1 +1,234 @@
+// The workspace on disk: layout, run states decided from files, the index as a rebuildable
+// cache, flock locks (including a dead holder's), the tidy table and status counts.
+#include <gtest/gtest.h>
+#include <hdf5.h>
 
+#include "campaign/atomic_file.hpp"
+#include "campaign/campaign.hpp"
+#include "campaign/run_lock.hpp"
+#include "campaign/run_state.hpp"
+#include "campaign/workspace_index.hpp"
+#include "campaign/workspace_layout.hpp"
+#include "campaign/workspace_writer.hpp"
+#include "sim/engine.hpp"
+#include "test_support.hpp"
+
+using namespace jamflow::campaign;
+using jamflow::testing::read_json;
+using jamflow::testing::read_text;
+using jamflow::testing::ScratchDir;
+using jamflow::testing::write_text;
+namespace fs = std::filesystem;
+
+namespace {
+
+void make_h5(const fs::path& p) {
+  const hid_t f = H5Fcreate(p.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  H5Fclose(f);
+}
+
+/// Marks a registered run done the way the worker does: result, engine record, summary last.
+void make_done(const fs::path& dir, const nlohmann::json& summary, const std::string& engine = jamflow::sim::engine_version()) {
+  make_h5(dir / layout::result);
+  write_text(dir / layout::engine, nlohmann::json{{"engine_version", engine}}.dump());
+  write_text(dir / layout::summary, summary.dump());
+}
+
+std::vector<Campaign> four_runs(const ScratchDir& d) {
+  write_text(d / "c.json", R"({"name": "four", "base": {"N": 32}, "sweep": {"product": [{"phi": [0.80, 0.81, 0.82, 0.83]}]}})");
+  return load_campaigns(d / "c.json");
+}
+
+std::map<std::string, RunState> states(const fs::path& ws) {
+  std::map<std::string, RunState> out;
+  for (const auto& e : scan_workspace(ws, true)) out[e.id] = e.state;
+  return out;
+}
+
+}  // namespace
+
+TEST(Workspace, RegisterWritesLayoutOfDesign) {
+  ScratchDir d;
+  const auto cs = four_runs(d);
+  const fs::path ws = d / "ws";
+  register_campaigns(cs, ws);
+  const auto rec = read_json(ws / "campaigns/four.json");
+  EXPECT_EQ(rec["name"], "four");
+  ASSERT_EQ(rec["runs"].size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(rec["runs"][i], cs[0].runs[i].id);
+    EXPECT_EQ(read_json(ws / "runs" / cs[0].runs[i].id / "params.json"), cs[0].runs[i].params);
+  }
+  const WorkspaceReader r(ws);
+  EXPECT_EQ(r.campaign_names(), std::vector<std::string>{"four"});
+  EXPECT_EQ(r.run_ids_of("four").size(), 4u);
+  EXPECT_EQ(r.result_file(cs[0].runs[0].id), ws / "runs" / cs[0].runs[0].id / "result.h5");
+  // Registering again changes nothing (same bytes, same registration time).
+  const std::string before = read_text(ws / "campaigns/four.json");
+  register_campaigns(cs, ws);
+  EXPECT_EQ(read_text(ws / "campaigns/four.json"), before);
+}
+
+TEST(Workspace, StatesComeFromTheRunFiles) {
+  ScratchDir d;
+  const auto cs = four_runs(d);
+  const fs::path ws = d / "ws";
+  register_campaigns(cs, ws);
+  const auto& runs = cs[0].runs;
+  auto dir = [&](int i) { return layout::run_dir(ws, runs[i].id); };
+  make_done(dir(0), {{"status", "done"}, {"P_star", {{"mean", 1.5}, {"err", 0.1}}}});
+  write_text(dir(1) / layout::failure, R"({"status": "failed", "reason": "overlap blew up"})");
+  make_done(dir(2), {{"status", "done"}}, "jamflow-sim 0.0.0 (old)");
+  auto lock = RunLock::try_acquire(dir(3) / layout::lock);
+  ASSERT_TRUE(lock.has_value());
+  auto s = states(ws);
+  EXPECT_EQ(s[runs[0].id], RunState::done);
+  EXPECT_EQ(s[runs[1].id], RunState::failed);
+  EXPECT_EQ(s[runs[2].id], RunState::stale);
+  EXPECT_EQ(s[runs[3].id], RunState::running);
+  lock.reset();
+  EXPECT_EQ(states(ws)[runs[3].id], RunState::planned);
+
+  // Corruption: an unreadable result, an unreadable summary, a missing params.json.
+  write_text(dir(0) / layout::result, "not an HDF5 file");
+  EXPECT_EQ(states(ws)[runs[0].id], RunState::corrupt);
+  make_done(dir(3), {{"status", "done"}});
+  write_text(dir(3) / layout::summary, "{\"status\": \"do");
+  EXPECT_EQ(states(ws)[runs[3].id], RunState::corrupt);
+  fs::remove(dir(1) / layout::params);
+  const auto entries = scan_workspace(ws, true);
+  const auto it = std::find_if(entries.begin(), entries.end(), [&](const auto& e) { return e.id == runs[1].id; });
+  ASSERT_NE(it, entries.end());
+  EXPECT_EQ(it->state, RunState::corrupt);
+  EXPECT_EQ(it->reason, "params.json is missing");
+}
+
+TEST(Workspace, IndexIsACacheThatAScanRebuilds) {
+  ScratchDir d;
+  const auto cs = four_runs(d);
+  const fs::path ws = d / "ws";
+  register_campaigns(cs, ws);
+  make_done(layout::run_dir(ws, cs[0].runs[0].id), {{"status", "done"}});
+  const auto first = scan_workspace(ws, true);
+  ASSERT_TRUE(fs::exists(ws / "index.jsonl"));
+  EXPECT_EQ(std::count(std::istreambuf_iterator<char>(*std::make_unique<std::ifstream>(ws / "index.jsonl")), {}, '\n'), 4);
+  fs::remove(ws / "index.jsonl");
+  const auto rebuilt = scan_workspace(ws, true);
+  ASSERT_EQ(rebuilt.size(), first.size());
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    EXPECT_EQ(rebuilt[i].id, first[i].id);
+    EXPECT_EQ(rebuilt[i].state, first[i].state);
+    EXPECT_EQ(rebuilt[i].campaign, "four");
+  }
+  // A cached "done" is not trusted once the files changed under it.
+  write_text(ws / "index.jsonl", read_text(ws / "index.jsonl"));
+  write_text(layout::run_dir(ws, cs[0].runs[0].id) / layout::result, "garbage");
+  EXPECT_EQ(scan_workspace(ws, true)[0].state, RunState::corrupt);
+  // A garbage index is ignored, not fatal.
+  write_text(ws / "index.jsonl", "{not json\n[1,2]\n");
+  EXPECT_EQ(scan_workspace(ws, true).size(), 4u);
+}
+
+TEST(RunLock, ExclusiveAndReleasedWhenTheHolderDies) {
+  ScratchDir d;
+  const fs::path lock_file = d / "lock";
+  {
+    auto a = RunLock::try_acquire(lock_file);
+    ASSERT_TRUE(a);
+    EXPECT_FALSE(RunLock::try_acquire(lock_file));
+    EXPECT_TRUE(is_locked(lock_file));
+  }
+  EXPECT_FALSE(is_locked(lock_file));
+  // A process holding the lock is SIGKILLed: its lock must not outlive it.
+  int pipefd[2];
+  ASSERT_EQ(::pipe(pipefd), 0);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    auto l = RunLock::try_acquire(lock_file);
+    char c = l ? 'y' : 'n';
+    (void)!::write(pipefd[1], &c, 1);
+    ::pause();
+    ::_exit(0);
+  }
+  char c = 0;
+  ASSERT_EQ(::read(pipefd[0], &c, 1), 1);
+  ASSERT_EQ(c, 'y');
+  EXPECT_TRUE(is_locked(lock_file));
+  EXPECT_FALSE(RunLock::try_acquire(lock_file));
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  EXPECT_FALSE(is_locked(lock_file));
+  EXPECT_TRUE(RunLock::try_acquire(lock_file));
+  ::close(pipefd[0]);
+  ::close(pipefd[1]);
+}
+
+TEST(AtomicFile, ReplacesWholeFileAndLeavesNoTemporary) {
+  ScratchDir d;
+  write_file_atomic(d / "f.json", "old");
+  write_file_atomic(d / "f.json", "new contents");
+  EXPECT_EQ(read_text(d / "f.json"), "new contents");
+  EXPECT_EQ(jamflow::testing::tree_of(d.path()), std::vector<std::string>{"f.json"});
+  EXPECT_THROW(write_file_atomic(d / "no/such/dir/f", "x"), std::runtime_error);
+}
+
+TEST(Table, ColumnsOfTheSchemaAndOneRowPerDoneRun) {
+  ScratchDir d;
+  const auto cs = four_runs(d);
+  write_text(d / "other.json", R"({"name": "other", "base": {"N": 32, "phi": 0.81}})");
+  const auto other = load_campaigns(d / "other.json");
+  const fs::path ws = d / "ws";
+  register_campaigns(cs, ws);
+  register_campaigns(other, ws);
+  const nlohmann::json summary = {{"status", "done"},
+                                  {"P_star", {{"mean", 12.5}, {"err", 0.25}}},
+                                  {"Z", {{"mean", 3.0000000000000004}, {"err", 1e-20}}},
+                                  {"zeta", 0.1}, {"t_c", 2.2}, {"gamma_dot", 5e-4}, {"steps", 1000},
+                                  {"strain", 7.0}, {"wall_s", 1.5}, {"particle_steps_per_s", 2.5e6}};
+  make_done(layout::run_dir(ws, cs[0].runs[1].id), summary);  // phi 0.81, shared with "other"
+  make_done(layout::run_dir(ws, cs[0].runs[2].id), summary);
+  const std::string csv = table_csv(WorkspaceReader(ws));
+  std::istringstream lines(csv);
+  std::string header, row1, row2, extra;
+  std::getline(lines, header);
+  std::getline(lines, row1);
+  std::getline(lines, row2);
+  EXPECT_FALSE(std::getline(lines, extra));
+  EXPECT_EQ(header,
+            "id,campaign,N,phi,e,tau_c,dispersity,size_ratio,small_fraction,dt,skin,restitution_calibration,threads,"
+            "seed,initial_temperature,strain_equil,strain_sample,strain_max,target_rel_error,sample_every,measure,"
+            "predecessor,P_star,P_star_err,eta_star,eta_star_err,T,T_err,T_star,T_star_err,Z,Z_err,pressure,"
+            "pressure_err,shear_stress,shear_stress_err,viscosity,viscosity_err,omega,omega_err,collision_rate,"
+            "collision_rate_err,tau_E_star,tau_E_star_err,tau_cE_star,tau_cE_star_err,tau_omega_star,"
+            "tau_omega_star_err,tau_c_omega_star,tau_c_omega_star_err,zeta,t_c,gamma_dot,steps,strain,wall_s,"
+            "particle_steps_per_s");
+  EXPECT_EQ(row1, cs[0].runs[1].id +
+                      ",four,32,0.81,0.9,0.00111,bi,0.5,0.8,0.2,0.2,none,1,1,auto,2,5,50,0,10,"
+                      "stress;temperature;contacts;collisions,,12.5,0.25,,,,,,,3.0000000000000004,1e-20,,,,,,,,,,,,,,,,"
+                      ",,,0.1,2.2,0.0005,1000,7,1.5,2500000");
+  EXPECT_EQ(row2.substr(0, 16), cs[0].runs[2].id);
+  // --campaign: only that campaign's runs, and the column says its name.
+  const std::string only = table_csv(WorkspaceReader(ws), "other");
+  EXPECT_EQ(std::count(only.begin(), only.end(), '\n'), 2);
+  EXPECT_NE(only.find(cs[0].runs[1].id + ",other,32,0.81"), std::string::npos) << only;
+}
+
+TEST(Status, CountsByStateAndRowsPerRun) {
+  ScratchDir d;
+  const auto cs = four_runs(d);
+  const fs::path ws = d / "ws";
+  register_campaigns(cs, ws);
+  make_done(layout::run_dir(ws, cs[0].runs[0].id), {{"status", "done"}});
+  write_text(layout::run_dir(ws, cs[0].runs[1].id) / layout::failure, R"({"reason": "boom"})");
+  const auto st = status_json(ws);
+  EXPECT_EQ(st["total"], 4);
+  EXPECT_EQ(st["counts"]["done"], 1);
+  EXPECT_EQ(st["counts"]["failed"], 1);
+  EXPECT_EQ(st["counts"]["planned"], 2);
+  EXPECT_EQ(st["runs"][1]["reason"], "boom");
+  EXPECT_EQ(st["runs"][0]["params"]["phi"].get<double>(), 0.8);
+  const std::string text = status_text(st);
+  EXPECT_NE(text.find("planned 2  running 0  done 1  failed 1  corrupt 0  stale 0"), std::string::npos) << text;
+  EXPECT_NE(text.find(cs[0].runs[1].id), std::string::npos);
+}
