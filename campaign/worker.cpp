@@ -52,6 +52,33 @@ void write_failure(const fs::path& dir, nlohmann::json summary, const std::strin
   write_file_atomic(dir / layout::failure, summary.dump(2) + "\n");
 }
 
+/// Provenance: one entry per time a process started computing the run. An entry without an
+/// outcome is an attempt that was killed.
+class AttemptLog {
+ public:
+  AttemptLog(const fs::path& dir, bool resumed) : file_(dir / layout::attempts) {
+    if (auto text = read_file(file_)) log_ = nlohmann::json::parse(*text, nullptr, false);
+    if (!log_.is_array()) log_ = nlohmann::json::array();
+    char host[256] = {};
+    ::gethostname(host, sizeof host - 1);
+    log_.push_back({{"pid", ::getpid()}, {"host", host}, {"started", now()}, {"resumed", resumed}});
+    write();
+  }
+  void finish(const std::string& outcome) {
+    log_.back()["ended"] = now();
+    log_.back()["outcome"] = outcome;
+    write();
+  }
+
+ private:
+  static double now() {
+    return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  }
+  void write() { write_file_atomic(file_, log_.dump(1) + "\n"); }
+  fs::path file_;
+  nlohmann::json log_;
+};
+
 Outcome run_one(const fs::path& ws, const std::string& id, const WorkerOptions& o) {
   const fs::path dir = layout::run_dir(ws, id);
   if (!fs::exists(dir / layout::params)) {
@@ -123,28 +150,32 @@ Outcome run_one(const fs::path& ws, const std::string& id, const WorkerOptions& 
     }
   };
 
+  AttemptLog attempt(dir, fs::exists(ro.files.checkpoint) || fs::exists(ro.files.checkpoint_prev));
   sim::RunOutcome out;
   try {
     out = sim::run(params, ro);
   } catch (const std::exception& e) {
     remove_files(dir, {layout::progress});
+    attempt.finish("failed");
     write_failure(dir, nullptr, fmt::format("engine error: {}", e.what()));
     return Outcome::failed;
   }
   remove_files(dir, {layout::progress});
   switch (out.status) {
     case sim::RunStatus::done:
+      attempt.finish("done");
       write_file_atomic(dir / layout::summary, out.summary.dump(2) + "\n");
       // The result holds the final state; the checkpoints are no longer needed.
       remove_files(dir, {layout::checkpoint, layout::checkpoint_prev});
       return Outcome::done;
     case sim::RunStatus::failed: {
+      attempt.finish("failed");
       std::string reason = "failed";
       if (out.summary.contains("failure")) reason = "failure: " + out.summary["failure"].dump();
       write_failure(dir, out.summary, reason);
       return Outcome::failed;
     }
-    case sim::RunStatus::interrupted: return Outcome::interrupted;
+    case sim::RunStatus::interrupted: attempt.finish("interrupted"); return Outcome::interrupted;
   }
   return Outcome::failed;
 }

@@ -28,5 +28,6 @@ inline constexpr const char* failure = "failure.json";
 inline constexpr const char* summary = "summary.json";  ///< written last: done exactly when present
 inline constexpr const char* engine = "engine.json";    ///< engine version and build, outside the id
 inline constexpr const char* progress = "progress.json";  ///< latest progress of a running run
+inline constexpr const char* attempts = "attempts.json";  ///< every execution: pid, host, times, outcome
 
 }  // namespace jamflow::campaign::layout

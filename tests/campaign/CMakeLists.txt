@@ -5,3 +5,8 @@ jamflow_test(campaign_unit_tests
   LIBS jamflow_campaign jamflow_sim jamflow_hdf5 fmt::fmt
   LABELS campaign
   TIMEOUT 120)
+jamflow_test(campaign_command_tests
+  SOURCES test_commands.cpp
+  LIBS jamflow_campaign jamflow_sim fmt::fmt
+  LABELS campaign
+  TIMEOUT 300)
