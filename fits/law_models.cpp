@@ -8,6 +8,7 @@
 
 #include "fits/fit_result.hpp"
 #include "fits/power_law_fit.hpp"
+#include "fits/table_numbers.hpp"
 
 namespace jamflow::fits {
 namespace {
@@ -17,6 +18,25 @@ std::string y_of(const FitRequest& r, const LawModel& m, std::size_t k) {
 }
 std::string err_of(const FitRequest& r, const LawModel& m) {
   return m.branches.size() == 1 ? r.err : std::string();
+}
+
+// Distinct numeric values of `column` (empty when the column is absent).
+std::vector<double> distinct(const Table& t, const std::string& column) {
+  std::vector<double> v;
+  if (!t.has(column)) return v;
+  const std::size_t j = static_cast<std::size_t>(
+      std::find(t.columns.begin(), t.columns.end(), column) - t.columns.begin());
+  for (const auto& row : t.rows) {
+    const auto x = parse_number(row[j]);
+    if (!x) continue;
+    if (std::none_of(v.begin(), v.end(), [&](double y) { return same_value(*x, y); })) v.push_back(*x);
+  }
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+std::string e_name(const std::string& prefactor, std::optional<double> e) {
+  return e ? fmt::format("{}[e={}]", prefactor, *e) : prefactor;
 }
 
 }  // namespace
@@ -42,23 +62,41 @@ nlohmann::json fit_law(const Table& table, const FitRequest& request, const LawM
   spec.critical = model.critical;
   spec.free_exponent = model.free_exponent;
   std::map<std::string, double> fixed = request.fixed;
+  // Several restitutions: the OH laws share φ_J across e (the paper takes φ_J independent
+  // of e), each e keeping its own prefactors; φ_max depends on e, so the −1 laws and the
+  // free power law need one e at a time.
+  std::vector<std::optional<double>> es;
+  for (double e : distinct(table, "e")) es.push_back(e);
+  if (es.size() <= 1) es = {std::nullopt};
+  if (es.size() > 1 && model.critical != "phi_J")
+    throw FitInputError(fmt::format("model {}: the table holds {} values of 'e' and {} depends "
+                                    "on e; select one with --where e=...", model.name, es.size(),
+                                    model.critical));
   std::vector<Series> full;
-  for (std::size_t k = 0; k < model.branches.size(); ++k) {
-    const auto& b = model.branches[k];
-    Branch br;
-    br.prefactor = b.prefactor;
-    br.exponent = b.exponent;
-    // "A/phi_max" = 2 ties the prefactor to the critical density (the paper's A = 2φ_max).
-    const std::string tie_key = b.prefactor + "/" + model.critical;
-    if (auto it = fixed.find(tie_key); it != fixed.end()) {
-      br.tie = it->second;
-      fixed.erase(it);
-      if (fixed.count(b.prefactor))
-        throw FitInputError(fmt::format("--fix {} and --fix {} contradict each other", tie_key,
-                                        b.prefactor));
+  for (const auto& e : es) {
+    const Table g = e ? table.where("e", fmt::format("{}", *e)) : table;
+    // Points at several τ_c* are different curves, not one: refuse to mix them.
+    if (const auto taus = distinct(g, request.tau_col); taus.size() > 1)
+      throw FitInputError(fmt::format("model {}: {}{} values of '{}' in one curve; select one with "
+                                      "--where {}=...", model.name, e ? fmt::format("e = {} has ", *e) : "",
+                                      taus.size(), request.tau_col, request.tau_col));
+    for (std::size_t k = 0; k < model.branches.size(); ++k) {
+      const auto& b = model.branches[k];
+      Branch br;
+      br.prefactor = e_name(b.prefactor, e);
+      br.exponent = b.exponent;
+      // "A/phi_max" = 2 ties the prefactor to the critical density (the paper's A = 2φ_max).
+      const std::string tie_key = b.prefactor + "/" + model.critical;
+      if (auto it = request.fixed.find(tie_key); it != request.fixed.end()) {
+        br.tie = it->second;
+        fixed.erase(tie_key);
+        if (fixed.count(b.prefactor))
+          throw FitInputError(fmt::format("--fix {} and --fix {} contradict each other", tie_key,
+                                          b.prefactor));
+      }
+      full.push_back(read_series(g, request.x, y_of(request, model, k), err_of(request, model)));
+      spec.branches.push_back(br);
     }
-    full.push_back(read_series(table, request.x, y_of(request, model, k), err_of(request, model)));
-    spec.branches.push_back(br);
   }
   const bool errors_given =
       std::all_of(full.begin(), full.end(), [](const Series& s) { return s.errors_given; });
@@ -111,6 +149,22 @@ nlohmann::json fit_law(const Table& table, const FitRequest& request, const LawM
     out[b.prefactor] = value_err(*b.tie * f.solution.value[0], *b.tie * out[model.critical]["err"].get<double>());
     out[b.prefactor]["tied"] = fmt::format("{}*{}", *b.tie, model.critical);
   }
+  if (es.size() > 1) {
+    nlohmann::json by_e = nlohmann::json::array();
+    for (std::size_t i = 0; i < es.size(); ++i) {
+      nlohmann::json item = {{"e", *es[i]}};
+      std::size_t n_e = 0;
+      for (std::size_t k = 0; k < model.branches.size(); ++k) {
+        const std::string name = e_name(model.branches[k].prefactor, es[i]);
+        item[model.branches[k].prefactor] = out[name];
+        out.erase(name);
+        n_e += used.branches[i * model.branches.size() + k].data.size();
+      }
+      item["n_points"] = n_e;
+      by_e.push_back(item);
+    }
+    out["by_e"] = by_e;
+  }
   std::size_t n = 0;
   nlohmann::json points = nlohmann::json::array();
   for (const auto& b : used.branches) {
@@ -132,22 +186,31 @@ std::string law_plot_csv(const LawModel& model, const nlohmann::json& r, int sam
   const double lo = r.at("window").at(0).get<double>();
   const double hi = r.at("window").at(1).get<double>();
   const auto& cols = r.at("columns");
-  std::string csv = cols.at("x").get<std::string>();
-  for (std::size_t k = 0; k < model.branches.size(); ++k)
-  {
+  // One block of rows per e when the fit shared φ_J across several e.
+  std::vector<nlohmann::json> blocks;
+  if (r.contains("by_e"))
+    for (const auto& item : r.at("by_e")) blocks.push_back(item);
+  else
+    blocks.push_back(r);
+  std::string csv = r.contains("by_e") ? "e," : "";
+  csv += cols.at("x").get<std::string>();
+  for (std::size_t k = 0; k < model.branches.size(); ++k) {
     csv += ',';
     csv += (cols.at("y").is_array() ? cols.at("y").at(k) : cols.at("y")).get<std::string>();
   }
   csv += "\n";
-  for (int i = 0; i < samples; ++i) {
-    const double x = lo + (hi - lo) * i / std::max(samples - 1, 1);
-    csv += fmt::format("{}", x);
-    for (const auto& b : model.branches) {
-      const double c = r.at(b.prefactor).at("value").get<double>();
-      const double ex = model.free_exponent ? r.at("x").at("value").get<double>() : b.exponent;
-      csv += fmt::format(",{}", divergence(x, crit, c, ex));
+  for (const auto& blk : blocks) {
+    for (int i = 0; i < samples; ++i) {
+      const double x = lo + (hi - lo) * i / std::max(samples - 1, 1);
+      if (r.contains("by_e")) csv += fmt::format("{},", blk.at("e").get<double>());
+      csv += fmt::format("{}", x);
+      for (const auto& b : model.branches) {
+        const double c = blk.at(b.prefactor).at("value").get<double>();
+        const double ex = model.free_exponent ? r.at("x").at("value").get<double>() : b.exponent;
+        csv += fmt::format(",{}", divergence(x, crit, c, ex));
+      }
+      csv += "\n";
     }
-    csv += "\n";
   }
   return csv;
 }

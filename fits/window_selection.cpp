@@ -56,9 +56,9 @@ WindowChoice choose_window(const std::vector<double>& xs, std::size_t min_points
                                "(p(chi2) >= {}; {} windows tried): give --window lo:hi",
                                min_points, window_p_min, best.candidates_tried));
   best.rule = fmt::format(
-      "automatic: the largest {} window with p(chi2) >= {} ({} windows tried)",
-      anchor == WindowAnchor::lowest ? "window from the lowest density"
-                                     : "window ending at one of the 4 highest densities",
+      "automatic: the largest window {} with p(chi2) >= {} ({} windows tried)",
+      anchor == WindowAnchor::lowest ? "starting at the lowest density"
+                                     : "ending at one of the 4 highest densities",
       window_p_min, best.candidates_tried);
   return best;
 }

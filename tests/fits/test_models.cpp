@@ -3,7 +3,9 @@
 // central 99.8% of the χ² distribution for its dof.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "fits/fits.hpp"
 #include "fits/least_squares.hpp"
@@ -179,4 +181,47 @@ TEST(Models, NoErrorColumnMeansUnitWeightsAndScaledErrors) {
   EXPECT_TRUE(within(r["A"], 1.682)) << r.dump();
   // The scale factor estimates σ = 0.3: sqrt(χ²/19) has relative sd ≈ 1/sqrt(38) = 0.16.
   EXPECT_NEAR(r["errors_scaled"]["factor"].get<double>(), 0.3, 3 * 0.16 * 0.3);
+}
+
+TEST(Models, OHLawsSharePhiJAcrossRestitutions) {
+  // e = 0.9 (a = 0.07, b = 0.002) and e = 0.99 (a = 0.035, b = 0.0015), one φ_J = 0.8525,
+  // as in the paper's table of prefactors.
+  Table t;
+  for (auto [e, a, bb] : {std::tuple{0.9, 0.07, 0.002}, std::tuple{0.99, 0.035, 0.0015}}) {
+    Rng rng(e == 0.9 ? 12 : 13);
+    const auto phi = grid(0.80, 0.85, 0.0025);
+    TableBuilder b;
+    b.column("e", std::vector<double>(phi.size(), e));
+    b.column("phi", phi);
+    b.noisy("P_star", phi, [a = a](std::size_t, double x) { return th::P_J_star(x, 0.8525, a); }, 0.03, rng);
+    b.noisy("eta_star", phi, [bb = bb](std::size_t, double x) { return th::eta_J_star(x, 0.8525, bb); }, 0.03, rng);
+    if (t.columns.empty()) t.columns = b.t.columns;
+    t.rows.insert(t.rows.end(), b.t.rows.begin(), b.t.rows.end());
+  }
+  const auto r = fit(t, request("P_J+eta_J", {0.8, 0.85}));
+  EXPECT_TRUE(within(r["phi_J"], 0.8525)) << r.dump();
+  ASSERT_EQ(r["by_e"].size(), 2u);
+  EXPECT_EQ(r["by_e"][0]["e"], 0.9);
+  EXPECT_TRUE(within(r["by_e"][0]["a"], 0.07)) << r.dump();
+  EXPECT_TRUE(within(r["by_e"][0]["b"], 0.002)) << r.dump();
+  EXPECT_TRUE(within(r["by_e"][1]["a"], 0.035)) << r.dump();
+  EXPECT_TRUE(within(r["by_e"][1]["b"], 0.0015)) << r.dump();
+  EXPECT_EQ(r["n_points"], 84);
+  EXPECT_EQ(r["dof"], 84 - 5);
+  expect_plausible_chi2(r);
+  // φ_max depends on e: the −1 laws refuse several e.
+  EXPECT_THROW(fit(t, request("P_d", {0.8, 0.85})), FitInputError);
+  // The plot data has one block of rows per e.
+  FitRequest q = request("P_J+eta_J", {0.8, 0.85});
+  const std::string csv = plot_data_csv(t, q, r, 10);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "e,phi,P_star,eta_star");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 21);
+}
+
+TEST(Models, SeveralTauValuesInOneCurveIsBadInput) {
+  Table t = oh_table(14);
+  t.columns.push_back("tau_c");
+  for (std::size_t i = 0; i < t.rows.size(); ++i) t.rows[i].push_back(i % 2 ? "1e-4" : "1e-5");
+  EXPECT_THROW(fit(t, request("P_J", {0.8, 0.85})), FitInputError);
+  EXPECT_NO_THROW(fit(t.where("tau_c", "1e-5"), request("P_J", {0.8, 0.85})));
 }
