@@ -10,3 +10,9 @@ jamflow_test(campaign_command_tests
   LIBS jamflow_campaign jamflow_sim fmt::fmt
   LABELS campaign
   TIMEOUT 300)
+# Starts a real single-node SLURM (needs root; skipped with the reason printed otherwise).
+jamflow_test(campaign_slurm_tests
+  SOURCES test_slurm.cpp
+  LIBS fmt::fmt nlohmann_json::nlohmann_json
+  LABELS campaign slurm
+  TIMEOUT 400)

@@ -1,0 +1,127 @@
+// The SLURM executor end to end on a real single-node cluster that the test starts itself
+// (scripts/slurm-single-node.sh: munged + slurmctld + slurmd, no accounting): an array of four
+// runs, one task cancelled while running, then resumed from its checkpoint by a second
+// `jamflow run --executor slurm`. Skipped, with the reason printed, where SLURM cannot start.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "support/command.hpp"
+#include "test_support.hpp"
+
+using namespace jamflow::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string g_skip_reason;
+std::string g_slurm_dir;
+
+std::string slurm_script() { return std::string(JAMFLOW_SOURCE_DIR) + "/scripts/slurm-single-node.sh"; }
+
+/// Starts the cluster once for this program; exports SLURM_CONF for jamflow and the clients.
+class SlurmCluster : public ::testing::Environment {
+ public:
+  void SetUp() override {
+    if (::geteuid() != 0) {
+      g_skip_reason = "the single-node SLURM recipe needs root to start its daemons";
+      return;
+    }
+    if (!fs::exists("/usr/sbin/slurmctld") || !fs::exists("/usr/sbin/slurmd") || !fs::exists("/usr/sbin/munged")) {
+      g_skip_reason = "SLURM is not installed (munge slurmctld slurmd slurm-client; scripts/quickstart.sh test installs them)";
+      return;
+    }
+    // Own directory and ports, so a cluster someone else runs on this machine is left alone.
+    g_slurm_dir = "/tmp/jamflow-slurm-test-" + std::to_string(::getpid());
+    const std::string env = "SLURM_CI_DIR=" + g_slurm_dir +
+                            " SLURM_CI_CTLD_PORT=16917 SLURM_CI_SLURMD_PORT=16918 SLURM_CI_CPUS=4 SLURM_CI_TIMEOUT=60 ";
+    const auto r = run_command(env + "bash " + slurm_script() + " up");
+    if (r.exit_code != 0) {
+      g_skip_reason = "could not start SLURM: " + r.err.substr(r.err.size() > 600 ? r.err.size() - 600 : 0);
+      return;
+    }
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind("export ", 0) != 0) continue;
+      const auto eq = line.find('=');
+      ::setenv(line.substr(7, eq - 7).c_str(), line.substr(eq + 1).c_str(), 1);
+    }
+    if (!std::getenv("SLURM_CONF")) g_skip_reason = "the SLURM recipe printed no SLURM_CONF";
+  }
+  void TearDown() override {
+    if (g_slurm_dir.empty() || !g_skip_reason.empty()) return;
+    run_command("SLURM_CI_DIR=" + g_slurm_dir + " SLURM_CI_CTLD_PORT=16917 SLURM_CI_SLURMD_PORT=16918 bash " +
+                slurm_script() + " down");
+  }
+};
+const auto* const cluster = ::testing::AddGlobalTestEnvironment(new SlurmCluster);
+
+std::string squeue_state(const std::string& task) {
+  auto r = run_command("squeue -h -t all -o %T -j " + task);
+  std::string s = r.out;
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+  return s;
+}
+
+bool queue_empty(const std::string& job) {
+  return run_command("squeue -h -r -t PD,CF,R,CG,S -j " + job).out.empty();
+}
+
+}  // namespace
+
+TEST(Slurm, ArrayOfFourRunsOneCancelledAndResumed) {
+  if (!g_skip_reason.empty()) GTEST_SKIP() << g_skip_reason;
+  ScratchDir d;
+  write_text(d / "c.json", R"({"name": "slurm4", "description": "four runs as one SLURM array",
+    "base": {"N": 64, "e": 0.9, "tau_c": 0.001, "strain_equil": 0.3, "strain_sample": 8, "seed": 5},
+    "sweep": {"product": [{"phi": [0.70, 0.72, 0.74, 0.76]}]},
+    "run": {"checkpoint_interval_s": 0.2, "slurm": {"array_throttle": 4, "partition": "ci"}}})");
+  const fs::path ws = d / "ws";
+  const std::string run = jamflow_command("run " + (d / "c.json").string() + " --workspace " + ws.string() +
+                                          " --executor slurm --slurm-opt=--time=10");
+  auto r = run_command(run + " --no-wait");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto jobs = read_json(ws / "slurm/jobs.json")["jobs"];
+  ASSERT_EQ(jobs.size(), 1u);
+  const std::string job = jobs[0]["job_id"];
+  const fs::path dir = jobs[0]["dir"].get<std::string>();
+  const std::string script = read_text(dir / "job.sbatch");
+  EXPECT_NE(script.find("#SBATCH --array=0-3%4"), std::string::npos) << script;
+  EXPECT_NE(script.find("#SBATCH --partition=ci"), std::string::npos) << script;
+  EXPECT_NE(script.find("#SBATCH --time=10"), std::string::npos) << script;
+  ASSERT_EQ(jobs[0]["tasks"].size(), 4u);
+  const std::string victim = jobs[0]["tasks"][0][0];
+
+  // Cancel task 0 once it has written a checkpoint (SLURM sends SIGTERM; the worker checkpoints).
+  ASSERT_TRUE(eventually([&] { return fs::exists(ws / "runs" / victim / "checkpoint.h5"); }, 90))
+      << "task " << job << "_0 never checkpointed: " << squeue_state(job + "_0");
+  auto st = run_command(jamflow_command("status --workspace " + ws.string()));
+  EXPECT_NE(st.out.find("slurm jobs " + job), std::string::npos) << st.out;
+  ASSERT_EQ(run_command("scancel " + job + "_0").exit_code, 0);
+  ASSERT_TRUE(eventually([&] { return queue_empty(job); }, 120)) << run_command("squeue -t all").out;
+  EXPECT_EQ(squeue_state(job + "_0"), "CANCELLED");
+  EXPECT_FALSE(fs::exists(ws / "runs" / victim / "summary.json"));
+  EXPECT_TRUE(fs::exists(ws / "runs" / victim / "checkpoint.h5"));
+
+  const auto status = nlohmann::json::parse(run_command(jamflow_command("status --json --workspace " + ws.string())).out);
+  EXPECT_EQ(status["counts"]["done"], 3);
+  EXPECT_EQ(status["counts"]["planned"], 1);
+  EXPECT_EQ(status["slurm"]["squeue"], "ok");
+  for (const auto& row : status["runs"])
+    if (row["id"] == victim) {
+      EXPECT_EQ(row["slurm"], job + "_0 CANCELLED");
+      EXPECT_TRUE(row["checkpoint"].get<bool>());
+    }
+
+  // The second submission holds only the cancelled run, and resumes it.
+  r = run_command(run);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("submitted 1 run(s) as SLURM array job"), std::string::npos) << r.err;
+  const auto attempts = read_json(ws / "runs" / victim / "attempts.json");
+  ASSERT_EQ(attempts.size(), 2u) << attempts.dump();
+  EXPECT_FALSE(attempts[0].contains("outcome") && attempts[0]["outcome"] == "done");
+  EXPECT_TRUE(attempts[1]["resumed"].get<bool>());
+  EXPECT_EQ(attempts[1]["outcome"], "done");
+  const auto final_status = nlohmann::json::parse(run_command(jamflow_command("status --json --workspace " + ws.string())).out);
+  EXPECT_EQ(final_status["counts"]["done"], 4);
+}
