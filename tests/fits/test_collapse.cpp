@@ -101,6 +101,24 @@ TEST(Collapse, CollapsedTableFallsOnTheMasterCurve) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "phi,tau_c,x,y,y_err,master");
 }
 
+TEST(Collapse, PhiJErrorMatchesScatter) {
+  // Coverage over 100 realisations: the fraction whose 1σ interval holds the true φ_J is
+  // 0.683 ± 3·sqrt(0.683·0.317/100) = ± 0.14 for correct errors.
+  constexpr int n = 100;
+  int inside = 0;
+  double pull2 = 0;
+  for (int k = 0; k < n; ++k) {
+    FitRequest q;
+    q.model = "collapse";
+    const auto r = fit(collapse_table(2000 + k), q);
+    const double pull = (r["phi_J"]["value"].get<double>() - phi_J) / r["phi_J"]["err"].get<double>();
+    inside += std::abs(pull) <= 1;
+    pull2 += pull * pull;
+  }
+  EXPECT_NEAR(inside / static_cast<double>(n), 0.6827, 3 * std::sqrt(0.6827 * 0.3173 / n));
+  EXPECT_NEAR(pull2 / n, 1.0, 4 * std::sqrt(2.0 / n));
+}
+
 TEST(Collapse, OneTauValueIsBadInput) {
   TableBuilder b;
   b.column("phi", {0.80, 0.81, 0.82, 0.83, 0.84, 0.85});
