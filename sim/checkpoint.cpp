@@ -51,11 +51,13 @@ void fill(hid_t f, const nlohmann::json& parameters, const Checkpoint& c) {
     h5::write(g.id(), "i", s.list.i);
     h5::write(g.id(), "j", s.list.j);
     h5::write(g.id(), "in_contact", s.list.in_contact);
+    h5::write(g.id(), "image", s.list.image);
     h5::attr(g.id(), "skin", s.list.skin);
     h5::attr(g.id(), "sigma_max", s.list.sigma_max);
     h5::attr(g.id(), "strain_since_build", s.list.strain_since_build);
     h5::attr(g.id(), "max_drift2", s.list.max_drift2);
     h5::attr(g.id(), "builds", s.list.builds);
+    h5::attr(g.id(), "offset_wraps", s.list.offset_wraps);
   }
   {
     const Sampler& m = c.sampler;
@@ -122,11 +124,15 @@ Checkpoint read(const std::filesystem::path& path, const nlohmann::json& paramet
     s.list.i = h5::read_ints(g.id(), "i");
     s.list.j = h5::read_ints(g.id(), "j");
     s.list.in_contact = h5::read_bytes(g.id(), "in_contact");
+    s.list.image = h5::read_bytes(g.id(), "image");
+    if (s.list.image.size() != s.list.i.size() || s.list.in_contact.size() != s.list.i.size())
+      throw std::runtime_error("checkpoint: inconsistent neighbour list");
     s.list.skin = h5::attr_double(g.id(), "skin");
     s.list.sigma_max = h5::attr_double(g.id(), "sigma_max");
     s.list.strain_since_build = h5::attr_double(g.id(), "strain_since_build");
     s.list.max_drift2 = h5::attr_double(g.id(), "max_drift2");
     s.list.builds = h5::attr_int(g.id(), "builds");
+    s.list.offset_wraps = h5::attr_int(g.id(), "offset_wraps");
   }
   {
     Sampler& m = c.sampler;

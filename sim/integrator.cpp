@@ -31,9 +31,8 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
     y[k] += vy[k] * dt;
     drift2 = std::max(drift2, ux[k] * ux[k] + uy[k] * uy[k]);
   }
-  s.offset = advance_offset(s.offset, g, s.L, dt);
-#pragma omp parallel for num_threads(threads) if (threads > 1)
-  for (int k = 0; k < n; ++k) wrap_into_box(s, k);
+  // No wrapping here: between builds the list's image codes carry the boundary crossings.
+  s.offset = advance_offset(s.offset, g, s.L, dt, &s.list.offset_wraps);
   s.list.strain_since_build += g * dt;
   s.list.max_drift2 = std::max(s.list.max_drift2, drift2);
   if (needs_rebuild(s.list)) build_neighbour_list(s);

@@ -4,6 +4,7 @@
 // x − δ and v_x − γ̇L, and the reverse at the bottom.
 
 #include <cmath>
+#include <cstdint>
 
 #include "sim/state.hpp"
 
@@ -18,7 +19,8 @@ inline double nearest_integer(double a) {
 /// sits (−1, 0, +1): the image's velocity is v_j + shift γ̇L e_x.
 struct PairVector {
   double dx, dy;
-  double shift;
+  double shift;    ///< s_y
+  double shift_x;  ///< s_x: boxes to the right, after the s_y δ shift
 };
 
 inline PairVector nearest_image(double xi, double yi, double xj, double yj, double L, double inv_L,
@@ -27,19 +29,58 @@ inline PairVector nearest_image(double xi, double yi, double xj, double yj, doub
   const double s = nearest_integer(dy * inv_L);
   dy -= s * L;
   double dx = xi - xj - s * offset;
-  dx -= L * nearest_integer(dx * inv_L);
-  return {dx, dy, s};
+  const double sx = nearest_integer(dx * inv_L);
+  dx -= L * sx;
+  return {dx, dy, s, sx};
 }
 
-/// Advances the offset by γ̇ L dt, kept in [0, L) so long runs lose no precision.
-inline double advance_offset(double offset, double gamma_dot, double L, double dt) {
+/// Advances the offset by γ̇ L dt, kept in [0, L) so long runs lose no precision; counts
+/// the wraps (γ̇ ≥ 0, at most one per step).
+inline double advance_offset(double offset, double gamma_dot, double L, double dt, long long* wraps = nullptr) {
   offset += gamma_dot * L * dt;
-  offset -= L * std::floor(offset / L);
-  if (offset >= L) offset -= L;  // floor round-off at the upper edge
+  if (offset >= L) {
+    offset -= L;
+    if (wraps) ++*wraps;
+  }
   return offset;
 }
 
-/// Brings particle k back into the box after a drift (crossings at most one box per step).
+/// The displacement of each of the 9 images (codes of NeighbourList::image) at the current
+/// offset: r_ij = r_i − r_j − (x[c], y[c]), v_ij = v_i − v_j − (vx[c], 0).
+struct ImageTable {
+  double x[9], y[9], vx[9];
+  /// `offset` as seen by the list: δ + (wraps since the build) L.
+  ImageTable(double L, double offset, double gamma_dot) {
+    for (int sy = -1; sy <= 1; ++sy)
+      for (int sx = -1; sx <= 1; ++sx) {
+        const int c = 3 * (sy + 1) + (sx + 1);
+        x[c] = sy * offset + sx * L;
+        y[c] = sy * L;
+        vx[c] = sy * gamma_dot * L;
+      }
+  }
+};
+
+inline std::uint8_t image_code(const PairVector& r) {
+  return static_cast<std::uint8_t>(3 * (static_cast<int>(r.shift) + 1) + (static_cast<int>(r.shift_x) + 1));
+}
+
+/// Position and velocity of particle k brought into the box (for profiles, snapshots and the
+/// final state; the dynamics keeps unwrapped coordinates between list builds).
+struct BoxedParticle {
+  double x, y, vx;
+};
+inline BoxedParticle boxed(const State& s, int k) {
+  BoxedParticle b{s.x[k], s.y[k], s.vx[k]};
+  const double sy = std::floor((b.y + 0.5 * s.L) / s.L);
+  b.y -= sy * s.L;
+  b.x -= sy * s.offset;
+  b.vx -= sy * s.gamma_dot * s.L;
+  b.x -= s.L * std::floor(b.x / s.L);
+  return b;
+}
+
+/// Brings particle k back into the box (its excursion is less than one box).
 inline void wrap_into_box(State& s, int k) {
   const double hL = 0.5 * s.L;
   if (s.y[k] >= hL) {

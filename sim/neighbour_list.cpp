@@ -49,6 +49,9 @@ void build_neighbour_list(State& s) {
     if (list.in_contact[k]) touching.push_back(pair_key(s.id[list.i[k]], s.id[list.j[k]]));
   std::sort(touching.begin(), touching.end());
 
+  // Back into the box: the image codes of the new list refer to these boxed positions.
+  for (int k = 0; k < s.N; ++k) wrap_into_box(s, k);
+
   CellGrid grid;
   grid.nx = grid.ny = static_cast<int>(std::floor(L / range));
   const bool use_cells = grid.nx >= 3;
@@ -71,12 +74,14 @@ void build_neighbour_list(State& s) {
 
   list.i.clear();
   list.j.clear();
+  list.image.clear();
   auto consider = [&](int a, int b) {
     const PairVector r = nearest_image(s.x[a], s.y[a], s.x[b], s.y[b], L, inv_L, s.offset);
     const double cut = 0.5 * (s.diameter[a] + s.diameter[b]) + list.skin;
     if (r.dx * r.dx + r.dy * r.dy < cut * cut) {
       list.i.push_back(a);
       list.j.push_back(b);
+      list.image.push_back(image_code(r));
     }
   };
   if (use_cells) {
@@ -113,6 +118,7 @@ void build_neighbour_list(State& s) {
   std::fill(s.uy.begin(), s.uy.end(), 0.0);
   list.strain_since_build = 0;
   list.max_drift2 = 0;
+  list.offset_wraps = 0;
   ++list.builds;
 }
 

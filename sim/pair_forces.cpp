@@ -16,7 +16,7 @@ template <bool Virial, bool Track>
 PairSums pair_range(State& s, const SpringDashpot& law, std::size_t begin, std::size_t end, double* __restrict fx,
                     double* __restrict fy) {
   PairSums sums;
-  const double L = s.L, inv_L = 1.0 / L, offset = s.offset, shear_velocity = s.gamma_dot * s.L;
+  const ImageTable images(s.L, s.offset + static_cast<double>(s.list.offset_wraps) * s.L, s.gamma_dot);
   const double zeta = law.zeta;
   const double* __restrict x = s.x.data();
   const double* __restrict y = s.y.data();
@@ -25,17 +25,18 @@ PairSums pair_range(State& s, const SpringDashpot& law, std::size_t begin, std::
   const double* __restrict diam = s.diameter.data();
   const std::int32_t* __restrict li = s.list.i.data();
   const std::int32_t* __restrict lj = s.list.j.data();
+  const std::uint8_t* __restrict code = s.list.image.data();
   std::uint8_t* __restrict touching = s.list.in_contact.data();
   for (std::size_t k = begin; k < end; ++k) {
-    const int i = li[k], j = lj[k];
-    const PairVector r = nearest_image(x[i], y[i], x[j], y[j], L, inv_L, offset);
-    const double r2 = r.dx * r.dx + r.dy * r.dy;
+    const int i = li[k], j = lj[k], c = code[k];
+    const double dx = x[i] - x[j] - images.x[c], dy = y[i] - y[j] - images.y[c];
+    const double r2 = dx * dx + dy * dy;
     const double sigma = 0.5 * (diam[i] + diam[j]);
     if (r2 < sigma * sigma) {
       const double dist = std::sqrt(r2);
-      const double nx = r.dx / dist, ny = r.dy / dist;
-      // The image of j moves with +shift γ̇L in x (DESIGN.md §1).
-      const double vn = (vx[i] - vx[j] - r.shift * shear_velocity) * nx + (vy[i] - vy[j]) * ny;
+      const double nx = dx / dist, ny = dy / dist;
+      // The image of j above moves with +γ̇L in x (DESIGN.md §1).
+      const double vn = (vx[i] - vx[j] - images.vx[c]) * nx + (vy[i] - vy[j]) * ny;
       const double overlap = sigma - dist;
       const double f = overlap - zeta * vn;  // eqs. elastic:force + dis:lin, k = 1
       fx[i] += f * nx;
@@ -48,7 +49,7 @@ PairSums pair_range(State& s, const SpringDashpot& law, std::size_t begin, std::
       }
       if constexpr (Virial) {
         sums.virial_trace += dist * f;
-        sums.virial_xy += r.dx * r.dy / dist * f;
+        sums.virial_xy += dx * dy / dist * f;
         ++sums.contacts;
       }
       if constexpr (Track) {

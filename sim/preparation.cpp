@@ -33,7 +33,9 @@ double elastic_energy(const State& s) {
 }
 
 /// Gradient descent x += α F with the step capped, until the elastic energy per particle is
-/// negligible or stops falling (above jamming overlaps cannot vanish).
+/// negligible (< 1e-10, overlaps ~1e-5 σ, far below thermal ones) or falls by less than 2%
+/// per 100 iterations (above jamming overlaps cannot vanish; below it the last decades of a
+/// slow exponential decay do not matter for a state that is heated and sheared next).
 long long remove_overlaps(State& s) {
   const SpringDashpot law{0.0};
   const double alpha = 0.1, cap = 0.05;
@@ -51,13 +53,12 @@ long long remove_overlaps(State& s) {
       s.ux[k] += dx;
       s.uy[k] += dy;
       drift2 = std::max(drift2, s.ux[k] * s.ux[k] + s.uy[k] * s.uy[k]);
-      wrap_into_box(s, k);
     }
     s.list.max_drift2 = std::max(s.list.max_drift2, drift2);
     if (needs_rebuild(s.list)) build_neighbour_list(s);
     if (it % 100 == 99) {
       const double e = elastic_energy(s) / s.N;
-      if (e < 1e-14 || e > 0.999 * last) break;
+      if (e < 1e-10 || e > 0.98 * last) break;
       last = e;
     }
   }

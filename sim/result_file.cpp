@@ -4,6 +4,7 @@
 
 #include "sim/engine.hpp"
 #include "sim/hdf5_file.hpp"
+#include "sim/lees_edwards_box.hpp"
 
 namespace jamflow::sim {
 
@@ -34,7 +35,8 @@ void write_result(const std::filesystem::path& path, const nlohmann::json& param
       std::vector<double> x(s.N), y(s.N), vx(s.N), vy(s.N), d(s.N);
       for (int k = 0; k < s.N; ++k) {
         const int o = s.id[k];
-        x[o] = s.x[k], y[o] = s.y[k], vx[o] = s.vx[k], vy[o] = s.vy[k], d[o] = s.diameter[k];
+        const BoxedParticle q = boxed(s, k);  // inside the box, v_x of the boxed image
+        x[o] = q.x, y[o] = q.y, vx[o] = q.vx, vy[o] = s.vy[k], d[o] = s.diameter[k];
       }
       h5::write(g.id(), "x", x);
       h5::write(g.id(), "y", y);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/lees_edwards_box.hpp"
 #include "sim/preparation.hpp"
 
 namespace jamflow::sim {
@@ -52,9 +53,10 @@ void Sampler::sample(const State& s, const PairSums& sums, double interval) {
   if (flags.profile) {
     std::vector<double> sum(profile_bins, 0.0), count(profile_bins, 0.0);
     for (int k = 0; k < s.N; ++k) {
-      int b = static_cast<int>((s.y[k] / s.L + 0.5) * profile_bins);
+      const BoxedParticle q = boxed(s, k);
+      int b = static_cast<int>((q.y / s.L + 0.5) * profile_bins);
       b = b < 0 ? 0 : (b >= profile_bins ? profile_bins - 1 : b);
-      sum[b] += s.vx[k];
+      sum[b] += q.vx;
       count[b] += 1;
     }
     for (int b = 0; b < profile_bins; ++b) {
@@ -69,9 +71,10 @@ void Sampler::take_snapshot(const State& s, double strain) {
   Snapshot snap;
   snap.strain = strain;
   snap.x.resize(s.N), snap.y.resize(s.N), snap.diameter.resize(s.N);
-  for (int k = 0; k < s.N; ++k) {  // in original particle order
-    snap.x[s.id[k]] = s.x[k];
-    snap.y[s.id[k]] = s.y[k];
+  for (int k = 0; k < s.N; ++k) {  // in original particle order, inside the box
+    const BoxedParticle q = boxed(s, k);
+    snap.x[s.id[k]] = q.x;
+    snap.y[s.id[k]] = q.y;
     snap.diameter[s.id[k]] = s.diameter[k];
   }
   snapshots.push_back(std::move(snap));

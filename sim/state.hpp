@@ -12,16 +12,26 @@ namespace jamflow::sim {
 struct NeighbourList {
   std::vector<std::int32_t> i, j;
   std::vector<std::uint8_t> in_contact;  ///< overlapping at the last force evaluation
+  /// Which image of j pair k sees, fixed at the build: code = 3 (s_y + 1) + (s_x + 1), the
+  /// image sitting s_y boxes up (x shifted by s_y δ, v_x by s_y γ̇L) and s_x boxes right.
+  /// Valid because particles are wrapped back into the box only at builds.
+  std::vector<std::uint8_t> image;
   double skin = 0.2;
   double sigma_max = 1.0;                ///< largest σ_ij, the contact range
   double strain_since_build = 0;         ///< Δγ since the last build (affine part of the criterion)
   double max_drift2 = 0;                 ///< running max of |non-affine displacement|² since build
+  /// Times the offset wrapped from L back to 0 since the build: the x shift of an image above
+  /// is s_y (δ + wraps L) for the image codes fixed at the build.
+  long long offset_wraps = 0;
   long long builds = 0;
 };
 
 struct State {
   int N = 0;
-  double L = 0;          ///< box side; x ∈ [0, L), y ∈ [−L/2, L/2) measured from the centre
+  /// Box side. y is measured from the centre: at each list build every particle is brought
+  /// into x ∈ [0, L), y ∈ [−L/2, L/2); between builds coordinates are left unwrapped (the
+  /// pairs' images are fixed in the list), so they may stray slightly outside.
+  double L = 0;
   double offset = 0;     ///< Lees–Edwards offset δ ∈ [0, L) of the image above (DESIGN.md §1)
   double gamma_dot = 0;  ///< shear rate now applied (0 while preparing)
   std::vector<double> x, y, vx, vy, fx, fy, diameter;
