@@ -101,7 +101,11 @@ Split best_split(const Series& s, double oh_exponent) {
   if (!std::isfinite(best_chi2))
     throw FitError(fmt::format("crossover: no split of the {} points into a -1 part and an OH "
                                "part (at least {} points each) could be fitted", s.size(), min_part));
-  best.phi_cross = crossing(best.minus1, best.oh, best.last_minus1, best.first_oh);
+  // The crossing is searched one gap width either side of the gap too: with a continuous
+  // kink the two fitted laws meet near the gap's edge, and noise must be able to move the
+  // estimate across it rather than pile it up on a grid point.
+  const double gap = best.first_oh - best.last_minus1;
+  best.phi_cross = crossing(best.minus1, best.oh, best.last_minus1 - gap, best.first_oh + gap);
   return best;
 }
 

@@ -6,9 +6,10 @@
 // Method: split the points (sorted by φ) in two; fit the −1 law to the lower part and the OH
 // law to the upper part (each with its own free critical density and prefactor, at least
 // three points each); the split with the smallest total χ² wins, and φ_× is where the two
-// fitted curves cross between the last −1 point and the first OH point (the point of the gap
-// where they are closest when they do not cross). Uncertainty: a parametric bootstrap, each
-// replica drawing every y from a normal distribution with the data's error bar, repeating the
+// fitted curves cross between the last −1 point and the first OH point, the interval widened
+// by one gap width on each side (where they are closest when they do not cross there).
+// Uncertainty: a parametric bootstrap, each replica drawing every y from a normal
+// distribution with the data's error bar, repeating the
 // split search; err = standard deviation of φ_× over the replicas. With a tau_omega_star
 // column, τ_ω* at φ_× is interpolated (ln τ_ω* linear in φ) and bootstrapped the same way —
 // the paper's criterion says it is ≈ 0.01.
