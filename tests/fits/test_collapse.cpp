@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "fits/fits.hpp"
@@ -115,6 +116,7 @@ TEST(Collapse, PhiJErrorMatchesScatter) {
     inside += std::abs(pull) <= 1;
     pull2 += pull * pull;
   }
+  std::printf("collapse phi_J coverage: %d/%d inside 1 sigma, mean pull^2 %.3f\n", inside, n, pull2 / n);
   EXPECT_NEAR(inside / static_cast<double>(n), 0.6827, 3 * std::sqrt(0.6827 * 0.3173 / n));
   EXPECT_NEAR(pull2 / n, 1.0, 4 * std::sqrt(2.0 / n));
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "fits/fits.hpp"
 #include "fits/theory.hpp"
@@ -43,6 +44,8 @@ void check_coverage(const std::string& model, std::pair<double, double> window, 
     for (std::size_t i = 0; i < truths.size(); ++i) cov[i].add(r[truths[i].first], truths[i].second);
   }
   for (std::size_t i = 0; i < truths.size(); ++i) {
+    std::printf("%s %s coverage: %d/%d inside 1 sigma, mean pull^2 %.3f\n", model.c_str(),
+                truths[i].first.c_str(), cov[i].inside, cov[i].total, cov[i].sum_pull2 / n);
     EXPECT_NEAR(cov[i].fraction(), p1, cov[i].tolerance())
         << model << " " << truths[i].first << ": " << cov[i].inside << "/" << cov[i].total;
     // Mean squared pull: χ²_n/n has sd sqrt(2/n); allow 4 of those (heavier tails of a
