@@ -4,6 +4,7 @@
 
 #include "sim/engine.hpp"
 #include "sim/hdf5_file.hpp"
+#include "sim/neighbour_list.hpp"
 
 namespace jamflow::sim {
 namespace {
@@ -58,6 +59,7 @@ void fill(hid_t f, const nlohmann::json& parameters, const Checkpoint& c) {
     h5::attr(g.id(), "max_drift2", s.list.max_drift2);
     h5::attr(g.id(), "builds", s.list.builds);
     h5::attr(g.id(), "offset_wraps", s.list.offset_wraps);
+    h5::attr(g.id(), "interior", static_cast<long long>(s.list.interior));
   }
   {
     const Sampler& m = c.sampler;
@@ -127,12 +129,14 @@ Checkpoint read(const std::filesystem::path& path, const nlohmann::json& paramet
     s.list.image = h5::read_bytes(g.id(), "image");
     if (s.list.image.size() != s.list.i.size() || s.list.in_contact.size() != s.list.i.size())
       throw std::runtime_error("checkpoint: inconsistent neighbour list");
+    if (s.list.interior > s.list.i.size()) throw std::runtime_error("checkpoint: inconsistent neighbour list");
     s.list.skin = h5::attr_double(g.id(), "skin");
     s.list.sigma_max = h5::attr_double(g.id(), "sigma_max");
     s.list.strain_since_build = h5::attr_double(g.id(), "strain_since_build");
     s.list.max_drift2 = h5::attr_double(g.id(), "max_drift2");
     s.list.builds = h5::attr_int(g.id(), "builds");
     s.list.offset_wraps = h5::attr_int(g.id(), "offset_wraps");
+    s.list.interior = static_cast<std::size_t>(h5::attr_int(g.id(), "interior"));
   }
   {
     Sampler& m = c.sampler;
@@ -172,6 +176,7 @@ Checkpoint read(const std::filesystem::path& path, const nlohmann::json& paramet
     c.clock.wall_before = h5::attr_double(g.id(), "wall_before");
     c.clock.steps_before = h5::attr_int(g.id(), "steps_before");
   }
+  set_pair_ranges(s);
   return c;
 }
 

@@ -35,6 +35,13 @@ struct CellGrid {
 
 }  // namespace
 
+void set_pair_ranges(State& s) {
+  NeighbourList& list = s.list;
+  list.sigma.resize(list.i.size());
+  for (std::size_t k = 0; k < list.i.size(); ++k)
+    list.sigma[k] = 0.5 * (s.diameter[list.i[k]] + s.diameter[list.j[k]]);
+}
+
 void build_neighbour_list(State& s) {
   NeighbourList& list = s.list;
   const double L = s.L, inv_L = 1.0 / L;
@@ -72,16 +79,24 @@ void build_neighbour_list(State& s) {
     permute(cell, order);
   }
 
+  // Pairs seeing j itself first, then those across a boundary (their image shift is needed).
+  std::vector<std::int32_t> bi, bj;
+  std::vector<std::uint8_t> bcode;
   list.i.clear();
   list.j.clear();
-  list.image.clear();
   auto consider = [&](int a, int b) {
     const PairVector r = nearest_image(s.x[a], s.y[a], s.x[b], s.y[b], L, inv_L, s.offset);
     const double cut = 0.5 * (s.diameter[a] + s.diameter[b]) + list.skin;
     if (r.dx * r.dx + r.dy * r.dy < cut * cut) {
-      list.i.push_back(a);
-      list.j.push_back(b);
-      list.image.push_back(image_code(r));
+      const std::uint8_t code = image_code(r);
+      if (code == 4) {
+        list.i.push_back(a);
+        list.j.push_back(b);
+      } else {
+        bi.push_back(a);
+        bj.push_back(b);
+        bcode.push_back(code);
+      }
     }
   };
   if (use_cells) {
@@ -108,7 +123,12 @@ void build_neighbour_list(State& s) {
     for (int a = 0; a < s.N; ++a)
       for (int b = a + 1; b < s.N; ++b) consider(a, b);
   }
-
+  list.interior = list.i.size();
+  list.i.insert(list.i.end(), bi.begin(), bi.end());
+  list.j.insert(list.j.end(), bj.begin(), bj.end());
+  list.image.assign(list.interior, 4);
+  list.image.insert(list.image.end(), bcode.begin(), bcode.end());
+  set_pair_ranges(s);
   list.in_contact.assign(list.i.size(), 0);
   if (!touching.empty())
     for (std::size_t k = 0; k < list.i.size(); ++k)

@@ -19,6 +19,9 @@ namespace jamflow::sim {
 /// accumulators. Deterministic: a function of the state only.
 void build_neighbour_list(State& s);
 
+/// Fills list.sigma from the diameters (after a build or a checkpoint restore).
+void set_pair_ranges(State& s);
+
 /// True when some pair outside the list could have come within contact range: with d the
 /// largest non-affine displacement since the build and Δγ the strain since the build,
 /// 2d + Δγ (σ_max + skin + 4d) >= skin (the affine term bounds Δγ |r_y| along the way).

@@ -16,6 +16,9 @@ struct NeighbourList {
   /// image sitting s_y boxes up (x shifted by s_y δ, v_x by s_y γ̇L) and s_x boxes right.
   /// Valid because particles are wrapped back into the box only at builds.
   std::vector<std::uint8_t> image;
+  std::vector<double> sigma;  ///< σ_ij of each pair (contact range), from the diameters
+  /// Pairs [0, interior) see j itself (image code 4): the pair loop skips the image shift there.
+  std::size_t interior = 0;
   double skin = 0.2;
   double sigma_max = 1.0;                ///< largest σ_ij, the contact range
   double strain_since_build = 0;         ///< Δγ since the last build (affine part of the criterion)
