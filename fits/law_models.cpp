@@ -100,6 +100,17 @@ nlohmann::json fit_law(const Table& table, const FitRequest& request, const LawM
   }
   const bool errors_given =
       std::all_of(full.begin(), full.end(), [](const Series& s) { return s.errors_given; });
+  // Unknown --fix names are bad input before any window is tried.
+  std::vector<std::string> names = {model.critical};
+  for (const auto& b : spec.branches)
+    if (!b.tie) names.push_back(b.prefactor);
+  if (model.free_exponent) names.push_back("x");
+  for (const auto& [k, v] : fixed) {
+    (void)v;
+    if (std::find(names.begin(), names.end(), k) == names.end())
+      throw FitInputError(fmt::format("--fix {}: not a free parameter of {} (parameters: {})", k,
+                                      model.name, fmt::join(names, ", ")));
+  }
 
   auto fit_in = [&](double lo, double hi) {
     DivergenceSpec s = spec;

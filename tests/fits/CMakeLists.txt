@@ -13,4 +13,6 @@ jamflow_test(test_fits_table SOURCES test_table.cpp LIBS ${FITS_TEST_LIBS} LABEL
 jamflow_test(test_fits_cmd SOURCES test_cmd_fit.cpp LIBS ${FITS_TEST_LIBS} nlohmann_json::nlohmann_json LABELS fits TIMEOUT 60)
 add_dependencies(test_fits_cmd jamflow)
 # About a minute: 40 crossover fits with 200 bootstrap replicas each. CI skips "long".
-jamflow_test(test_fits_crossover_coverage_long SOURCES test_crossover_coverage_long.cpp LIBS ${FITS_TEST_LIBS} LABELS fits long TIMEOUT 600)
+# Only the one label: jamflow_test passes LABELS to gtest_discover_tests PROPERTIES, where a
+# second label would be read as a property name and dropped.
+jamflow_test(test_fits_crossover_coverage_long SOURCES test_crossover_coverage_long.cpp LIBS ${FITS_TEST_LIBS} LABELS long TIMEOUT 600)
