@@ -59,8 +59,8 @@ int cmd_plan(const PlanOptions& o) {
 
 int cmd_status(const StatusOptions& o) {
   return guarded("status", [&] {
-    const auto st = campaign::status_json(o.workspace);
-    const std::string text = o.json ? st.dump(1) + "\n" : campaign::status_text(st);
+    const std::string text =
+        o.json ? campaign::status_json(o.workspace).dump(1) + "\n" : campaign::status_report(o.workspace);
     std::fwrite(text.data(), 1, text.size(), stdout);
     return 0;
   });

@@ -117,6 +117,8 @@ int run_worker(const WorkerOptions& options);
 /// (`squeue -t all`) when SLURM jobs are recorded in the workspace. Refreshes index.jsonl.
 nlohmann::json status_json(const std::filesystem::path& workspace);
 std::string status_text(const nlohmann::json& status);
+/// The same text as status_text(status_json(workspace)), built without the JSON document.
+std::string status_report(const std::filesystem::path& workspace);
 
 /// `jamflow plan`: what `run` would do, without writing anything.
 nlohmann::json plan_json(const std::vector<Campaign>& campaigns, const std::filesystem::path& workspace);

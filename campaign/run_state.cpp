@@ -1,9 +1,12 @@
 #include "campaign/run_state.hpp"
 
 #include <sys/stat.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <hdf5.h>
+
+#include <cstdio>
 
 #include "campaign/atomic_file.hpp"
 #include "campaign/run_lock.hpp"
@@ -42,14 +45,36 @@ std::string to_string(RunState s) {
   return "unknown";
 }
 
-FileStamp stamp_of(const std::filesystem::path& dir) {
+namespace {
+/// The stamp rule, whatever the way of calling stat: a done run is known by its summary and
+/// result, any other by its failure record and parameters.
+template <class StatFn>
+FileStamp make_stamp(StatFn&& stat_file) {
   FileStamp s;
   struct stat st {};
-  if (::stat((dir / layout::summary).c_str(), &st) == 0) s.summary_mtime_ns = mtime_ns(st);
-  if (s.summary_mtime_ns >= 0 && ::stat((dir / layout::result).c_str(), &st) == 0) s.result_size = st.st_size;
-  if (s.summary_mtime_ns < 0 && ::stat((dir / layout::failure).c_str(), &st) == 0) s.failure_mtime_ns = mtime_ns(st);
-  if (::stat((dir / layout::params).c_str(), &st) == 0) s.params_size = st.st_size;
+  if (stat_file(layout::summary, &st) == 0) {
+    s.summary_mtime_ns = mtime_ns(st);
+    if (stat_file(layout::result, &st) == 0) s.result_size = st.st_size;
+    return s;
+  }
+  if (stat_file(layout::failure, &st) == 0) s.failure_mtime_ns = mtime_ns(st);
+  if (stat_file(layout::params, &st) == 0) s.params_size = st.st_size;
   return s;
+}
+}  // namespace
+
+FileStamp stamp_of(const std::filesystem::path& dir) {
+  return make_stamp([&](const char* f, struct stat* st) { return ::stat((dir / f).c_str(), st); });
+}
+
+FileStamp stamp_at(int runs_dirfd, const std::string& id) {
+  // Relative to an open runs/ directory: two path components to look up instead of the
+  // whole path, which is most of the cost of `status` on a large workspace.
+  char rel[512];
+  return make_stamp([&](const char* f, struct stat* st) {
+    std::snprintf(rel, sizeof rel, "%s/%s", id.c_str(), f);
+    return ::fstatat(runs_dirfd, rel, st, 0);
+  });
 }
 
 bool hdf5_readable(const std::filesystem::path& file) {

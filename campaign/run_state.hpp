@@ -22,6 +22,8 @@ struct FileStamp {
   bool operator==(const FileStamp&) const = default;
 };
 FileStamp stamp_of(const std::filesystem::path& run_dir);
+/// The same stamp, with stat relative to an open file descriptor of WORKSPACE/runs.
+FileStamp stamp_at(int runs_dirfd, const std::string& id);
 
 struct RunInspection {
   RunState state = RunState::planned;

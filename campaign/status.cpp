@@ -1,18 +1,50 @@
 // `jamflow status`: counts by state and one row per run, from the index (refreshed by a scan
-// of the run directories' stamps) and at most one scheduler poll.
+// of the run directories' stamps) and at most one scheduler poll. The text form is built
+// straight from the scan, without an intermediate JSON document: on 100 000 runs that
+// document alone costs more than the 1 s budget.
 #include <map>
 
 #include <fmt/format.h>
 
 #include "campaign/campaign.hpp"
+#include "campaign/index_line.hpp"
 #include "campaign/slurm_queue.hpp"
 #include "campaign/workspace_index.hpp"
 
 namespace jamflow::campaign {
 
 namespace {
+
 const std::vector<RunState> all_states = {RunState::planned, RunState::running, RunState::done,
                                           RunState::failed,  RunState::corrupt, RunState::stale};
+
+struct Status {
+  std::vector<IndexEntry> entries;
+  std::map<std::string, std::string> scheduler;  ///< run id -> "12_3 PENDING"
+  std::vector<std::string> jobs;
+  bool squeue_ok = false;
+  std::size_t queued = 0;
+  std::map<RunState, std::size_t> counts;
+};
+
+Status gather(const std::filesystem::path& ws) {
+  Status s;
+  s.entries = scan_workspace(ws, true);
+  const auto submitted = read_submitted_jobs(ws);
+  for (const auto& j : submitted) s.jobs.push_back(j.job_id);
+  if (!s.jobs.empty()) {
+    const auto states = squeue_states(s.jobs);
+    s.squeue_ok = states.has_value();
+    if (states) s.scheduler = run_scheduler_states(submitted, *states);
+  }
+  for (const auto& e : s.entries) {
+    ++s.counts[e.state];
+    if (e.state == RunState::planned)
+      if (auto it = s.scheduler.find(e.id); it != s.scheduler.end() && it->second.find("PENDING") != std::string::npos)
+        ++s.queued;
+  }
+  return s;
+}
 
 std::string short_number(const nlohmann::json& v) {
   if (v.is_number_float()) return fmt::format("{:.6g}", v.get<double>());
@@ -20,66 +52,100 @@ std::string short_number(const nlohmann::json& v) {
   if (v.is_null()) return "-";
   return v.dump();
 }
+
+struct Row {
+  const std::string& id;
+  const std::string& campaign;
+  std::string state;
+  std::array<std::string, 6> cells;  ///< N, phi, e, tau_c, dispersity, seed
+  std::string note;
+};
+
+void append_header(std::string& out, const std::string& ws, std::size_t total,
+                   const std::vector<std::pair<std::string, std::size_t>>& counts, const std::vector<std::string>& jobs,
+                   std::size_t queued, bool squeue_ok) {
+  out += fmt::format("workspace {}: {} runs\n", ws, total);
+  std::string line;
+  for (const auto& [name, n] : counts) line += fmt::format("  {} {}", name, n);
+  out += line.substr(2) + "\n";
+  if (!jobs.empty())
+    out += fmt::format("slurm jobs {}: {} queued{}\n", fmt::join(jobs, ","), queued,
+                       squeue_ok ? "" : " (squeue unavailable: scheduler states unknown)");
+}
+
+void append_row(std::string& out, const Row& r) {
+  fmt::format_to(std::back_inserter(out), "{:<16}  {:<24}  {:<8}  {:>6}  {:>8}  {:>6}  {:>10}  {:>4}  {}\n", r.id,
+                 r.campaign, r.state, r.cells[0], r.cells[1], r.cells[2], r.cells[3], r.cells[5], r.note);
+}
+
+const char* table_header = "\n{:<16}  {:<24}  {:<8}  {:>6}  {:>8}  {:>6}  {:>10}  {:>4}  {}\n";
+
+std::string note_of(const std::string& state, const std::string& reason, bool checkpoint, const std::string* slurm) {
+  std::string note = reason;
+  if (state == "planned" && checkpoint) note = "resumes from checkpoint";
+  if (slurm) note += (note.empty() ? "slurm " : "; slurm ") + *slurm;
+  return note;
+}
+
 }  // namespace
 
 nlohmann::json status_json(const std::filesystem::path& ws) {
-  const auto entries = scan_workspace(ws, true);
+  const Status s = gather(ws);
   nlohmann::json counts = nlohmann::json::object();
-  for (auto s : all_states) counts[to_string(s)] = 0;
-
-  const auto jobs = read_submitted_jobs(ws);
-  std::map<std::string, std::string> scheduler;
-  nlohmann::json slurm = nullptr;
-  if (!jobs.empty()) {
-    std::vector<std::string> ids;
-    for (const auto& j : jobs) ids.push_back(j.job_id);
-    const auto states = squeue_states(ids);
-    slurm = {{"jobs", ids}, {"squeue", states ? "ok" : "unavailable"}};
-    if (states) scheduler = run_scheduler_states(jobs, *states);
-  }
-  std::size_t queued = 0;
+  for (auto st : all_states) counts[to_string(st)] = s.counts.count(st) ? s.counts.at(st) : 0;
   nlohmann::json runs = nlohmann::json::array();
-  for (const auto& e : entries) {
-    counts[to_string(e.state)] = counts[to_string(e.state)].get<int>() + 1;
-    nlohmann::json row = {{"id", e.id},           {"campaign", e.campaign},     {"state", to_string(e.state)},
-                          {"reason", e.reason},   {"checkpoint", e.has_checkpoint}, {"params", e.label}};
-    if (auto it = scheduler.find(e.id); it != scheduler.end()) {
-      row["slurm"] = it->second;
-      if (e.state == RunState::planned && it->second.find("PENDING") != std::string::npos) ++queued;
-    }
+  for (const auto& e : s.entries) {
+    nlohmann::json row = {{"id", e.id},         {"campaign", e.campaign},         {"state", to_string(e.state)},
+                          {"reason", e.reason}, {"checkpoint", e.has_checkpoint}, {"params", label_object(e)}};
+    if (auto it = s.scheduler.find(e.id); it != s.scheduler.end()) row["slurm"] = it->second;
     runs.push_back(std::move(row));
   }
-  nlohmann::json out = {{"workspace", ws.string()}, {"total", entries.size()}, {"counts", counts}, {"runs", runs}};
-  if (!slurm.is_null()) {
-    slurm["queued"] = queued;
-    out["slurm"] = slurm;
-  }
+  nlohmann::json out = {{"workspace", ws.string()}, {"total", s.entries.size()}, {"counts", counts}, {"runs", runs}};
+  if (!s.jobs.empty()) out["slurm"] = {{"jobs", s.jobs}, {"squeue", s.squeue_ok ? "ok" : "unavailable"}, {"queued", s.queued}};
   return out;
 }
 
 std::string status_text(const nlohmann::json& st) {
-  std::string out = fmt::format("workspace {}: {} runs\n", st["workspace"].get<std::string>(), st["total"].get<std::size_t>());
-  std::string line;
-  for (auto s : all_states) line += fmt::format("  {} {}", to_string(s), st["counts"][to_string(s)].get<int>());
-  out += line.substr(2) + "\n";
+  std::vector<std::pair<std::string, std::size_t>> counts;
+  for (auto s : all_states) counts.emplace_back(to_string(s), st["counts"][to_string(s)].get<std::size_t>());
+  std::vector<std::string> jobs;
+  std::size_t queued = 0;
+  bool ok = false;
   if (st.contains("slurm")) {
-    const auto& s = st["slurm"];
-    out += fmt::format("slurm jobs {}: {} queued{}\n", fmt::join(s["jobs"].get<std::vector<std::string>>(), ","),
-                       s["queued"].get<std::size_t>(),
-                       s["squeue"] == "ok" ? "" : " (squeue unavailable: scheduler states unknown)");
+    jobs = st["slurm"]["jobs"].get<std::vector<std::string>>();
+    queued = st["slurm"]["queued"].get<std::size_t>();
+    ok = st["slurm"]["squeue"] == "ok";
   }
+  std::string out;
+  append_header(out, st["workspace"].get<std::string>(), st["total"].get<std::size_t>(), counts, jobs, queued, ok);
   if (st["runs"].empty()) return out;
-  out += fmt::format("\n{:<16}  {:<24}  {:<8}  {:>6}  {:>8}  {:>6}  {:>10}  {:>4}  {}\n", "id", "campaign", "state", "N",
-                     "phi", "e", "tau_c", "seed", "note");
+  out += fmt::format(fmt::runtime(table_header), "id", "campaign", "state", "N", "phi", "e", "tau_c", "seed", "note");
   for (const auto& r : st["runs"]) {
-    const auto& p = r["params"];
-    auto get = [&](const char* k) { return p.contains(k) ? short_number(p[k]) : std::string("-"); };
-    std::string note = r["reason"].get<std::string>();
-    if (r["state"] == "planned" && r["checkpoint"].get<bool>()) note = "resumes from checkpoint";
-    if (r.contains("slurm")) note += (note.empty() ? "" : "; ") + std::string("slurm ") + r["slurm"].get<std::string>();
-    out += fmt::format("{:<16}  {:<24}  {:<8}  {:>6}  {:>8}  {:>6}  {:>10}  {:>4}  {}\n", r["id"].get<std::string>(),
-                       r["campaign"].get<std::string>(), r["state"].get<std::string>(), get("N"), get("phi"), get("e"),
-                       get("tau_c"), get("seed"), note);
+    const std::string slurm = r.contains("slurm") ? r["slurm"].get<std::string>() : std::string();
+    const std::string id = r["id"], campaign = r["campaign"];
+    std::array<std::string, 6> cells;
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      cells[i] = r["params"].contains(label_keys[i]) ? short_number(r["params"][label_keys[i]]) : std::string("-");
+    append_row(out, {id, campaign, r["state"].get<std::string>(), cells,
+                     note_of(r["state"], r["reason"], r["checkpoint"].get<bool>(), r.contains("slurm") ? &slurm : nullptr)});
+  }
+  return out;
+}
+
+std::string status_report(const std::filesystem::path& ws) {
+  const Status s = gather(ws);
+  std::vector<std::pair<std::string, std::size_t>> counts;
+  for (auto st : all_states) counts.emplace_back(to_string(st), s.counts.count(st) ? s.counts.at(st) : 0);
+  std::string out;
+  out.reserve(s.entries.size() * 110 + 512);
+  append_header(out, ws.string(), s.entries.size(), counts, s.jobs, s.queued, s.squeue_ok);
+  if (s.entries.empty()) return out;
+  out += fmt::format(fmt::runtime(table_header), "id", "campaign", "state", "N", "phi", "e", "tau_c", "seed", "note");
+  for (const auto& e : s.entries) {
+    const auto it = s.scheduler.find(e.id);
+    const std::string state = to_string(e.state);
+    append_row(out, {e.id, e.campaign, state, label_cells(e.label),
+                     note_of(state, e.reason, e.has_checkpoint, it == s.scheduler.end() ? nullptr : &it->second)});
   }
   return out;
 }

@@ -1,12 +1,18 @@
 #include "campaign/workspace_index.hpp"
 
+#include <dirent.h>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <set>
 #include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "campaign/atomic_file.hpp"
+#include "campaign/index_line.hpp"
 #include "campaign/run_lock.hpp"
 #include "campaign/workspace_layout.hpp"
 #include "sim/engine.hpp"
@@ -17,68 +23,61 @@ namespace fs = std::filesystem;
 
 namespace {
 
-RunState parse_state(const std::string& s) {
-  for (auto st : {RunState::planned, RunState::running, RunState::done, RunState::failed, RunState::corrupt,
-                  RunState::stale})
-    if (to_string(st) == s) return st;
-  return RunState::corrupt;
+bool same_entry(const IndexEntry& a, const IndexEntry& b) {
+  return a.id == b.id && a.campaign == b.campaign && a.state == b.state && a.reason == b.reason &&
+         a.engine == b.engine && a.has_checkpoint == b.has_checkpoint && a.stamp == b.stamp && a.label == b.label;
 }
 
-nlohmann::json to_json(const IndexEntry& e) {
-  return {{"id", e.id},
-          {"campaign", e.campaign},
-          {"state", to_string(e.state)},
-          {"reason", e.reason},
-          {"engine", e.engine},
-          {"checkpoint", e.has_checkpoint},
-          {"stamp", {e.stamp.summary_mtime_ns, e.stamp.result_size, e.stamp.failure_mtime_ns, e.stamp.params_size}},
-          {"label", e.label}};
-}
-
-std::optional<IndexEntry> from_json(const nlohmann::json& j) {
-  if (!j.is_object() || !j.contains("id") || !j.contains("stamp") || !j["stamp"].is_array() || j["stamp"].size() != 4)
-    return std::nullopt;
-  try {
-    IndexEntry e;
-    e.id = j["id"].get<std::string>();
-    e.campaign = j.value("campaign", std::string());
-    e.state = parse_state(j.value("state", std::string()));
-    e.reason = j.value("reason", std::string());
-    e.engine = j.value("engine", std::string());
-    e.has_checkpoint = j.value("checkpoint", false);
-    e.stamp = {j["stamp"][0].get<std::int64_t>(), j["stamp"][1].get<std::int64_t>(), j["stamp"][2].get<std::int64_t>(),
-               j["stamp"][3].get<std::int64_t>()};
-    e.label = j.value("label", nlohmann::json::object());
-    return e;
-  } catch (const nlohmann::json::exception&) {
-    return std::nullopt;
-  }
-}
-
-std::map<std::string, IndexEntry> read_index(const fs::path& ws) {
-  std::map<std::string, IndexEntry> out;
+std::unordered_map<std::string, IndexEntry> read_index(const fs::path& ws) {
+  std::unordered_map<std::string, IndexEntry> out;
   auto text = read_file(layout::index_file(ws));
   if (!text) return out;
-  std::istringstream in(*text);
-  std::string line;
-  while (std::getline(in, line)) {
-    auto j = nlohmann::json::parse(line, nullptr, false);
-    if (auto e = from_json(j)) out.emplace(e->id, std::move(*e));
+  std::size_t pos = 0;
+  while (pos < text->size()) {
+    std::size_t nl = text->find('\n', pos);
+    if (nl == std::string::npos) nl = text->size();
+    if (auto e = parse_index_line(std::string_view(*text).substr(pos, nl - pos))) {
+      std::string id = e->id;
+      out.emplace(std::move(id), std::move(*e));
+    }
+    pos = nl + 1;
   }
   return out;
 }
 
-nlohmann::json label_of(const nlohmann::json& params) {
-  nlohmann::json label = nlohmann::json::object();
-  if (!params.is_object()) return label;
-  for (const char* k : {"N", "phi", "e", "tau_c", "dispersity", "seed"})
-    if (params.contains(k)) label[k] = params[k];
-  return label;
+std::string label_of(const nlohmann::json& params) {
+  nlohmann::json label = nlohmann::json::array();
+  for (const char* k : label_keys)
+    label.push_back(params.is_object() && params.contains(k) ? params[k] : nlohmann::json());
+  return label.dump();
+}
+
+/// Names in WORKSPACE/runs (readdir: no stat per entry).
+std::vector<std::string> list_runs(const fs::path& ws) {
+  std::vector<std::string> ids;
+  DIR* d = ::opendir(layout::runs_dir(ws).c_str());
+  if (!d) return ids;
+  while (const dirent* e = ::readdir(d)) {
+    if (e->d_name[0] == '.') continue;
+    if (e->d_type != DT_DIR && e->d_type != DT_UNKNOWN) continue;
+    ids.emplace_back(e->d_name);
+  }
+  ::closedir(d);
+  return ids;
 }
 
 bool is_final(RunState s) { return s == RunState::done || s == RunState::stale || s == RunState::failed; }
 
 }  // namespace
+
+nlohmann::json label_object(const IndexEntry& e) {
+  nlohmann::json out = nlohmann::json::object();
+  const auto a = nlohmann::json::parse(e.label, nullptr, false);
+  if (!a.is_array()) return out;
+  for (std::size_t i = 0; i < a.size() && i < label_keys.size(); ++i)
+    if (!a[i].is_null()) out[label_keys[i]] = a[i];
+  return out;
+}
 
 std::vector<CampaignEntry> read_campaign_entries(const fs::path& ws) {
   std::vector<CampaignEntry> out;
@@ -106,46 +105,48 @@ std::vector<IndexEntry> scan_workspace(const fs::path& ws, bool write_index) {
   const std::string engine = sim::engine_version();
   auto cached = read_index(ws);
   bool changed = false;
-
-  std::vector<std::string> ids;
-  std::error_code ec;
-  for (const auto& d : fs::directory_iterator(layout::runs_dir(ws), ec))
-    if (d.is_directory(ec)) ids.push_back(d.path().filename().string());
+  std::vector<std::string> ids = list_runs(ws);
 
   // Order: campaigns by registration, runs in their campaign's order, then runs of none.
   const auto campaigns = read_campaign_entries(ws);
-  std::map<std::string, std::string> first_campaign;
+  std::unordered_map<std::string, const std::string*> first_campaign;
+  first_campaign.reserve(ids.size());
+  std::unordered_set<std::string> present(ids.begin(), ids.end());
   std::vector<std::string> ordered;
-  std::set<std::string> present(ids.begin(), ids.end());
+  ordered.reserve(ids.size());
   for (const auto& c : campaigns)
     for (const auto& id : c.runs)
-      if (present.count(id) && first_campaign.emplace(id, c.name).second) ordered.push_back(id);
+      if (present.count(id) && first_campaign.emplace(id, &c.name).second) ordered.push_back(id);
   std::sort(ids.begin(), ids.end());
-  for (const auto& id : ids)
-    if (!first_campaign.count(id)) ordered.push_back(id);
+  for (auto& id : ids)
+    if (!first_campaign.count(id)) ordered.push_back(std::move(id));
 
+  const int runs_fd = ::open(layout::runs_dir(ws).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   std::vector<IndexEntry> out;
   out.reserve(ordered.size());
   for (const auto& id : ordered) {
-    const fs::path dir = layout::run_dir(ws, id);
-    const FileStamp stamp = stamp_of(dir);
+    const FileStamp stamp = runs_fd >= 0 ? stamp_at(runs_fd, id) : stamp_of(layout::run_dir(ws, id));
     const auto hit = cached.find(id);
     IndexEntry e;
+    bool from_cache = false;
     if (hit != cached.end() && hit->second.stamp == stamp && hit->second.state != RunState::corrupt) {
-      e = hit->second;
+      e = std::move(hit->second);
+      from_cache = true;
+      const RunState before = e.state;
+      const bool checkpoint_before = e.has_checkpoint;
       if (e.state == RunState::done || e.state == RunState::stale) {
-        // Same files as when inspected: only the engine may have changed since.
-        const RunState now = e.engine == engine ? RunState::done : RunState::stale;
-        if (now != e.state) {
-          e = IndexEntry{};  // re-inspect: the staleness reason needs the files anyway
-        }
+        // Same files as when inspected: only the engine may have changed since; the reason of
+        // a new staleness needs the files, so re-inspect then.
+        if ((e.engine == engine) != (e.state == RunState::done)) e = IndexEntry{}, from_cache = false;
       } else if (!is_final(e.state)) {
+        const fs::path dir = layout::run_dir(ws, id);
         e.state = is_locked(dir / layout::lock) ? RunState::running : RunState::planned;
         e.has_checkpoint = fs::exists(dir / layout::checkpoint) || fs::exists(dir / layout::checkpoint_prev);
       }
+      if (from_cache && (e.state != before || e.has_checkpoint != checkpoint_before)) changed = true;
     }
     if (e.id.empty()) {
-      const RunInspection r = inspect_run(dir, engine);
+      const RunInspection r = inspect_run(layout::run_dir(ws, id), engine);
       e.id = id;
       e.state = r.state;
       e.reason = r.reason;
@@ -155,10 +156,15 @@ std::vector<IndexEntry> scan_workspace(const fs::path& ws, bool write_index) {
       e.label = label_of(r.params);
     }
     const auto fc = first_campaign.find(id);
-    e.campaign = fc == first_campaign.end() ? std::string() : fc->second;
-    if (hit == cached.end() || to_json(hit->second) != to_json(e)) changed = true;
+    const std::string& campaign = fc == first_campaign.end() ? std::string() : *fc->second;
+    if (e.campaign != campaign) {
+      e.campaign = campaign;
+      changed = true;
+    }
+    if (!from_cache && (hit == cached.end() || !same_entry(hit->second, e))) changed = true;
     out.push_back(std::move(e));
   }
+  if (runs_fd >= 0) ::close(runs_fd);
   if (cached.size() != out.size()) changed = true;
 
   if (write_index && changed && fs::is_directory(layout::runs_dir(ws))) {
@@ -166,8 +172,11 @@ std::vector<IndexEntry> scan_workspace(const fs::path& ws, bool write_index) {
       // One writer at a time; a second one skips: the cache is refreshed by the next call.
       if (auto lock = RunLock::try_acquire(layout::index_lock(ws))) {
         std::string text;
-        text.reserve(out.size() * 256);
-        for (const auto& e : out) text += to_json(e).dump() + '\n';
+        text.reserve(out.size() * 200);
+        for (const auto& e : out) {
+          text += index_line(e);
+          text += '\n';
+        }
         write_file_atomic(layout::index_file(ws), text);
       }
     } catch (const std::exception&) {

@@ -23,7 +23,7 @@ struct IndexEntry {
   std::string engine;
   bool has_checkpoint = false;
   FileStamp stamp;
-  nlohmann::json label;   ///< a few parameters for tables: N, phi, e, tau_c, dispersity, seed
+  std::string label;      ///< JSON array [N, phi, e, tau_c, dispersity, seed] (index_line.hpp)
 };
 
 struct CampaignEntry {
@@ -31,6 +31,9 @@ struct CampaignEntry {
   double registered = 0;  ///< unix time of the first `jamflow run` of it
   std::vector<std::string> runs;
 };
+
+/// The label as an object {"N": ..., "phi": ...} (keys of unknown values left out).
+nlohmann::json label_object(const IndexEntry& e);
 
 /// Campaigns recorded in WORKSPACE/campaigns/, in registration order.
 std::vector<CampaignEntry> read_campaign_entries(const std::filesystem::path& ws);

@@ -16,3 +16,9 @@ jamflow_test(campaign_slurm_tests
   LIBS fmt::fmt nlohmann_json::nlohmann_json
   LABELS campaign slurm
   TIMEOUT 400)
+# 100 000 synthetic runs: the `status` speed target (minutes to build the workspace).
+jamflow_test(campaign_status_speed_tests
+  SOURCES test_status_speed.cpp
+  LIBS jamflow_campaign jamflow_sim jamflow_hdf5 fmt::fmt
+  LABELS campaign long
+  TIMEOUT 900)
