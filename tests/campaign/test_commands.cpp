@@ -20,10 +20,11 @@ namespace {
 
 const std::string jamflow_bin = JAMFLOW_BINARY;
 
-// Four runs of about 0.3-1 s each on this machine: long enough to be killed in the middle,
+// Four runs of about 1 s each on this machine (37 000 steps: the engine fails with a large
+// overlap after ~50 000 steps at these points, see the report): long enough to be killed in the middle,
 // with checkpoints every 0.1 s of wall time.
 const char* resume_campaign = R"({"name": "resume", "description": "four short runs for the resume tests",
-  "base": {"N": 64, "e": 0.9, "tau_c": 0.001, "strain_equil": 0.3, "strain_sample": 4, "seed": 3},
+  "base": {"N": 512, "e": 0.9, "tau_c": 0.001, "strain_equil": 0.3, "strain_sample": 3, "seed": 3},
   "sweep": {"product": [{"phi": [0.78, 0.80]}, {"e": [0.8, 0.9]}]},
   "run": {"checkpoint_interval_s": 0.1}})";
 
