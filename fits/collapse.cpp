@@ -196,6 +196,8 @@ nlohmann::json fit_collapse(const Table& table, const FitRequest& request) {
   nlohmann::json out;
   out["model"] = "collapse";
   out["columns"] = {{"x", request.x}, {"y", y}, {"tau", request.tau_col}};
+  out["x"] = request.x;
+  out["y"] = y;
   for (const char* k : {"phi_J", "y_exponent", "x_exponent", "chi2", "dof", "chi2_dof", "p_value",
                         "iterations", "errors_scaled"})
     out[k] = all[k];

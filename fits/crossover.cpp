@@ -253,6 +253,8 @@ nlohmann::json fit_crossover(const Table& table, const FitRequest& request) {
   nlohmann::json out;
   out["model"] = "crossover";
   out["columns"] = {{"x", request.x}, {"y", y}};
+  out["x"] = request.x;
+  out["y"] = y;
   out["crossover"] = list;
   if (list.size() == 1) {
     out["phi_cross"] = list[0]["phi_cross"];

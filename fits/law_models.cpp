@@ -148,10 +148,14 @@ nlohmann::json fit_law(const Table& table, const FitRequest& request, const LawM
 
   nlohmann::json out;
   out["model"] = model.name;
-  // Column names live under "columns": a top-level "x" is power_law's exponent (§6).
+  // Column names live under "columns" for every model: a top-level "x" is power_law's
+  // exponent (§6).
   nlohmann::json ys = nlohmann::json::array();
   for (std::size_t k = 0; k < model.branches.size(); ++k) ys.push_back(y_of(request, model, k));
   out["columns"] = {{"x", request.x}, {"y", ys.size() == 1 ? ys[0] : ys}};
+  // Also at the top level, except "x" for power_law, where it is the exponent (§6).
+  out["y"] = out["columns"]["y"];
+  if (!model.free_exponent) out["x"] = request.x;
   add_solution(out, f.names, f.solution,
                decide_error_scaling(f.solution.chi2, f.solution.dof, errors_given), fixed);
   for (const auto& b : used.branches) {
