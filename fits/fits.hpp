@@ -48,7 +48,9 @@ struct FitRequest {
   std::string y;      ///< default per model (P_star for P_*, eta_star for eta_*)
   std::string err;    ///< default y + "_err"
   std::optional<std::pair<double, double>> window;  ///< unset = automatic window selection
-  std::map<std::string, double> fixed;              ///< --fix k=v
+  /// --fix k=v. "A/phi_max" = 2 (from --fix A=2*phi_max) ties P_d's A to 2·phi_max;
+  /// "breakpoints" = n fixes the collapse's spline breakpoints.
+  std::map<std::string, double> fixed;
   std::string tau_col = "tau_c";                    ///< collapse
   bool free_exponents = false;                      ///< collapse
 };
