@@ -14,6 +14,10 @@ std::string num(double v) { return fmt::format("{}", v); }
 
 bool starts_with(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
 
+// Where the paper sees the −1 forms hold: below φ ≈ 0.83, where P_d*, η_d* start to deviate
+// (text of P_eta_poly_e0.1), and above ≈ 0.75 (η_d* holds only near φ_max, P_eta_poly_wide).
+constexpr std::pair<double, double> kMinus1Window{0.75, 0.83};
+
 FitRecord make(const FigureSpec& spec, const CampaignData& data, std::string name,
                std::string purpose, std::string model,
                std::vector<std::pair<std::string, std::string>> where) {
@@ -72,6 +76,7 @@ std::vector<FitRecord> plan_fits(const FigureSpec& spec, const CampaignData& dat
     out.push_back(make(spec, data, "P_d+eta_d",
                        "phi_max, A, B of the -1 forms at the stiffest tau_c*", "P_d+eta_d",
                        {{"tau_c", stiff}}));
+    out.back().fallback_window = kMinus1Window;
     out.push_back(make(spec, data, "P_J+eta_J",
                        "phi_J, a, b of the OH forms at the stiffest tau_c*", "P_J+eta_J",
                        {{"tau_c", stiff}}));
@@ -83,6 +88,7 @@ std::vector<FitRecord> plan_fits(const FigureSpec& spec, const CampaignData& dat
       out.push_back(make(spec, data, fmt::format("P_d+eta_d e={}", e),
                          fmt::format("phi_max, A, B over the wide phi range, e = {}", e),
                          "P_d+eta_d", {{"e", num(e)}, {"tau_c", stiff}}));
+    for (auto& f : out) f.fallback_window = kMinus1Window;
   } else if (spec.stem == "scale_P_eta") {
     for (const char* y : {"P_star", "eta_star"}) {
       const bool p = std::string(y) == "P_star";
@@ -138,10 +144,23 @@ fits::Table filtered(const fits::Table& table,
 
 void run_fits(std::vector<FitRecord>& fits, const fits::Table& table) {
   for (auto& f : fits) {
+    const fits::Table rows = filtered(f.derived ? *f.derived : table, f.where);
     try {
-      f.result = fits::fit(filtered(f.derived ? *f.derived : table, f.where), f.request);
+      f.result = fits::fit(rows, f.request);
     } catch (const std::exception& e) {  // FitError, or a table the fit cannot read
       f.error = e.what();
+    }
+    if (f.result || !f.fallback_window || f.request.window) continue;
+    f.request.window = f.fallback_window;
+    try {
+      f.result = fits::fit(rows, f.request);
+      f.purpose += fmt::format(" (the automatic window found no acceptable fit: \"{}\"; fitted "
+                               "on the paper's -1 range {}:{} instead)", f.error,
+                               f.fallback_window->first, f.fallback_window->second);
+      f.error.clear();
+    } catch (const std::exception& e) {
+      f.error += fmt::format("; on the window {}:{}: {}", f.fallback_window->first,
+                             f.fallback_window->second, e.what());
     }
   }
 }

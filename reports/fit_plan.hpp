@@ -24,6 +24,8 @@ struct FitRecord {
   std::string table_file;  ///< relative to OUT, e.g. "tables/P_eta_poly_e0.9-quick.csv"
   std::vector<std::pair<std::string, std::string>> where;  ///< --where col=value, in order
   fits::FitRequest request;
+  /// Tried when the automatic window finds no acceptable fit (the request then records it).
+  std::optional<std::pair<double, double>> fallback_window;
   /// A table derived from the campaign's for this fit (written to table_file); the fit uses
   /// it instead of the campaign table.
   std::optional<fits::Table> derived;

@@ -5,7 +5,6 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
-#include <set>
 
 namespace jamflow::reports {
 namespace {
@@ -36,6 +35,8 @@ std::string panel_body(const FigureSpec& spec, const PanelSpec& p, const FigureT
   std::string s;
   s += fmt::format("set title {}\n", quote(n_panels > 1 ? "(" + p.id + ")" : ""));
   s += fmt::format("set xlabel {}\nset ylabel {}\n", quote(p.xlabel), quote(p.ylabel));
+  // The phase diagram's points fill the plot: its legend goes beside it.
+  s += spec.kind == FigureKind::phase ? "set key outside right top\n" : "set key inside top left\n";
   s += p.log_x ? "set logscale x\n" : "unset logscale x\n";
   s += p.log_y ? "set logscale y\n" : "unset logscale y\n";
   s += spec.kind == FigureKind::profile_snapshot && p.id == "b" ? "set size ratio -1\n"

@@ -131,7 +131,9 @@ int write_report(const ReportOptions& options) {
     write_file_atomic(figdir / (f.spec->stem + ".csv"), f.table.to_csv());
     write_file_atomic(figdir / (f.spec->stem + ".dat"), f.table.to_gnuplot_data());
     write_file_atomic(figdir / (f.spec->stem + ".gp"), gnuplot_script(*f.spec, f.table, title));
-    if (c.gnuplot.empty()) {
+    if (!options.render) {
+      f.render_error = "rendering was switched off";
+    } else if (c.gnuplot.empty()) {
       f.render_error = "gnuplot is not installed";
     } else {
       f.render_error = render_figure(figdir, f.spec->stem);

@@ -12,6 +12,7 @@ struct ReportOptions {
   std::filesystem::path workspace = "workspace";
   std::filesystem::path out = "paper-report";
   std::string scale;  ///< "tiny" | "quick" | "paper", or empty when unknown (plain `report`)
+  bool render = true;  ///< run gnuplot (when installed); false writes tables and scripts only
 };
 
 /// Writes OUT/figures/<label>.{csv,gp,png,svg}, OUT/fits.json, OUT/report.md,
