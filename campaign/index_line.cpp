@@ -122,9 +122,8 @@ std::array<std::string, 6> label_cells(const std::string& label) {
       end = label.find_first_of(",]", i);
       if (end == std::string::npos) break;
       const std::string tok = label.substr(i, end - i);
-      if (tok == "null") cells[k] = "-";
-      else if (tok.find_first_of(".eE") != std::string::npos) cells[k] = fmt::format("{:.6g}", std::strtod(tok.c_str(), nullptr));
-      else cells[k] = tok;
+      if (tok != "null")  // null stays "-"
+        cells[k] = tok.find_first_of(".eE") != std::string::npos ? fmt::format("{:.6g}", std::strtod(tok.c_str(), nullptr)) : tok;
     }
     ++k;
     i = end + 1;

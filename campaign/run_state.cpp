@@ -49,12 +49,12 @@ namespace {
 /// The stamp rule, whatever the way of calling stat: a done run is known by its summary and
 /// result, any other by its failure record and parameters.
 template <class StatFn>
-FileStamp make_stamp(StatFn&& stat_file) {
+FileStamp make_stamp(StatFn&& stat_file, bool with_result = true) {
   FileStamp s;
   struct stat st {};
   if (stat_file(layout::summary, &st) == 0) {
     s.summary_mtime_ns = mtime_ns(st);
-    if (stat_file(layout::result, &st) == 0) s.result_size = st.st_size;
+    if (with_result && stat_file(layout::result, &st) == 0) s.result_size = st.st_size;
     return s;
   }
   if (stat_file(layout::failure, &st) == 0) s.failure_mtime_ns = mtime_ns(st);
@@ -67,14 +67,14 @@ FileStamp stamp_of(const std::filesystem::path& dir) {
   return make_stamp([&](const char* f, struct stat* st) { return ::stat((dir / f).c_str(), st); });
 }
 
-FileStamp stamp_at(int runs_dirfd, const std::string& id) {
+FileStamp stamp_at(int runs_dirfd, const std::string& id, bool with_result) {
   // Relative to an open runs/ directory: two path components to look up instead of the
   // whole path, which is most of the cost of `status` on a large workspace.
   char rel[512];
   return make_stamp([&](const char* f, struct stat* st) {
     std::snprintf(rel, sizeof rel, "%s/%s", id.c_str(), f);
     return ::fstatat(runs_dirfd, rel, st, 0);
-  });
+  }, with_result);
 }
 
 bool hdf5_readable(const std::filesystem::path& file) {

@@ -23,7 +23,8 @@ struct FileStamp {
 };
 FileStamp stamp_of(const std::filesystem::path& run_dir);
 /// The same stamp, with stat relative to an open file descriptor of WORKSPACE/runs.
-FileStamp stamp_at(int runs_dirfd, const std::string& id);
+/// `with_result` false: a present summary.json is not followed by a stat of result.h5.
+FileStamp stamp_at(int runs_dirfd, const std::string& id, bool with_result = true);
 
 struct RunInspection {
   RunState state = RunState::planned;

@@ -29,7 +29,7 @@ struct Status {
 
 Status gather(const std::filesystem::path& ws) {
   Status s;
-  s.entries = scan_workspace(ws, true);
+  s.entries = scan_workspace(ws, true, /*quick=*/true);
   const auto submitted = read_submitted_jobs(ws);
   for (const auto& j : submitted) s.jobs.push_back(j.job_id);
   if (!s.jobs.empty()) {

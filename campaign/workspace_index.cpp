@@ -101,7 +101,7 @@ std::vector<CampaignEntry> read_campaign_entries(const fs::path& ws) {
   return out;
 }
 
-std::vector<IndexEntry> scan_workspace(const fs::path& ws, bool write_index) {
+std::vector<IndexEntry> scan_workspace(const fs::path& ws, bool write_index, bool quick) {
   const std::string engine = sim::engine_version();
   auto cached = read_index(ws);
   bool changed = false;
@@ -125,8 +125,10 @@ std::vector<IndexEntry> scan_workspace(const fs::path& ws, bool write_index) {
   std::vector<IndexEntry> out;
   out.reserve(ordered.size());
   for (const auto& id : ordered) {
-    const FileStamp stamp = runs_fd >= 0 ? stamp_at(runs_fd, id) : stamp_of(layout::run_dir(ws, id));
     const auto hit = cached.find(id);
+    const bool trust_result = quick && hit != cached.end() && hit->second.state == RunState::done;
+    FileStamp stamp = runs_fd >= 0 ? stamp_at(runs_fd, id, !trust_result) : stamp_of(layout::run_dir(ws, id));
+    if (trust_result && stamp.summary_mtime_ns >= 0) stamp.result_size = hit->second.stamp.result_size;
     IndexEntry e;
     bool from_cache = false;
     if (hit != cached.end() && hit->second.stamp == stamp && hit->second.state != RunState::corrupt) {

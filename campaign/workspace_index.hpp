@@ -40,6 +40,9 @@ std::vector<CampaignEntry> read_campaign_entries(const std::filesystem::path& ws
 
 /// Every run of the workspace with its current state, in campaign order (runs of no campaign
 /// last). With `write_index`, refreshes index.jsonl if it was missing or out of date.
-std::vector<IndexEntry> scan_workspace(const std::filesystem::path& ws, bool write_index);
+/// With `quick`, a run cached as done whose summary.json is unchanged is trusted without a
+/// stat of result.h5 (one stat per run instead of two: what keeps `status` fast on 100 000
+/// runs); `run`, `table` and the reader always check both.
+std::vector<IndexEntry> scan_workspace(const std::filesystem::path& ws, bool write_index, bool quick = false);
 
 }  // namespace jamflow::campaign
