@@ -68,7 +68,9 @@ std::vector<FittedValue> fitted_values(const std::vector<FitRecord>& fits) {
     } else if (name.rfind("collapse", 0) == 0) {
       const bool p = name.find("P_star") != std::string::npos;
       const std::string y = p ? "P*" : "eta*";
-      add(out, f, "phi_J", "phi_J from the collapse of " + y, e, kPaperPhiJ);
+      const std::string how =
+          f.request.free_exponents ? " (free exponents)" : " (exponents 4/5 or 6/5, 2/5)";
+      add(out, f, "phi_J", "phi_J from the collapse of " + y + how, e, kPaperPhiJ);
       if (f.request.free_exponents) {
         add(out, f, "y_exponent", "collapse exponent of " + y, e,
             p ? kPlateauExponentP : kPlateauExponentEta);
