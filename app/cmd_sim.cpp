@@ -37,7 +37,7 @@ bool apply_set(nlohmann::json& j, const std::string& kv) {
 }
 
 void write_text_atomically(const std::filesystem::path& target, const std::string& text) {
-  const auto tmp = target.parent_path() / ("." + target.filename().string() + ".tmp");
+  const auto tmp = target.parent_path() / fmt::format(".{}.tmp", target.filename().string());
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     f << text;
@@ -113,8 +113,11 @@ int cmd_sim(const SimOptions& o) {
   if (ro.on_progress) fmt::print(stderr, "\n");
   if (out.status == sim::RunStatus::interrupted) {
     const int sig = stop_signal.load();
+    // Interrupted during the preparation (seconds) there is no checkpoint: the next run
+    // prepares again from the seed, bit-identically.
+    const bool saved = !o.out_dir.empty() && std::filesystem::exists(ro.files.checkpoint);
     fmt::print(stderr, "jamflow sim: interrupted by signal {}{}\n", sig,
-               o.out_dir.empty() ? "" : fmt::format("; checkpoint in {}", o.out_dir));
+               saved ? fmt::format("; checkpoint in {}", o.out_dir) : std::string("; no checkpoint written"));
     return 128 + sig;
   }
   const std::string text = out.summary.dump(2);
