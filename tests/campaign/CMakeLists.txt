@@ -16,9 +16,11 @@ jamflow_test(campaign_slurm_tests
   LIBS fmt::fmt nlohmann_json::nlohmann_json
   LABELS campaign slurm
   TIMEOUT 400)
-# 100 000 synthetic runs: the `status` speed target (minutes to build the workspace).
+# 100 000 synthetic runs: the `status` speed target (minutes to build the workspace). Only the
+# label "long": jamflow_test passes LABELS through gtest_discover_tests, where a second label
+# is lost, so "campaign;long" would run it with -LE long.
 jamflow_test(campaign_status_speed_tests
   SOURCES test_status_speed.cpp
   LIBS jamflow_campaign jamflow_sim jamflow_hdf5 fmt::fmt
-  LABELS campaign long
+  LABELS long
   TIMEOUT 900)
