@@ -9,5 +9,6 @@ jamflow_test(test_sim_run SOURCES test_run.cpp LIBS jamflow_sim jamflow_hdf5 LAB
 jamflow_test(test_sim_threads SOURCES test_threads.cpp LIBS jamflow_sim LABELS sim)
 jamflow_test(test_sim_cli SOURCES test_cli_sim.cpp LIBS jamflow_sim LABELS sim)
 jamflow_test(test_sim_near_rigid SOURCES test_near_rigid_limit.cpp LIBS jamflow_sim LABELS sim)
-# The τ_c* = 1.11e-4 case needs ten times the steps per strain: label it "long".
-jamflow_test(test_sim_near_rigid_long SOURCES test_near_rigid_limit_long.cpp LIBS jamflow_sim LABELS long TIMEOUT 1800)
+# The τ_c* = 1.11e-4 case needs ten times the steps per strain (1.4e9 particle-steps), but at
+# φ = 0.3 the engine does ~2.9e8 per CPU second: ~5 s of CPU, so it stays in CI.
+jamflow_test(test_sim_near_rigid_stiff SOURCES test_near_rigid_limit_long.cpp LIBS jamflow_sim LABELS sim TIMEOUT 600)

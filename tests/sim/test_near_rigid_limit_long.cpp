@@ -1,7 +1,7 @@
 // The near-rigid limit (issue 3): monodisperse disks at φ = 0.3, e = 0.99 approach the
 // inelastic Enskog pressure (1+e) φ g4(φ) (DESIGN.md §3) as τ_c* → 0; softness lowers P* by
 // about Z (a few per cent) at τ_c* = 1.11e-3, and at τ_c* = 1.11e-4 it is within 2%.
-// Ten times the steps per strain: labelled "long".
+// Ten times the steps per strain (~5 s of CPU at φ = 0.3), still in CI.
 
 #include "near_rigid.hpp"
 
