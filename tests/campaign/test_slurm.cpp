@@ -73,7 +73,7 @@ TEST(Slurm, ArrayOfFourRunsOneCancelledAndResumed) {
   if (!g_skip_reason.empty()) GTEST_SKIP() << g_skip_reason;
   ScratchDir d;
   write_text(d / "c.json", R"({"name": "slurm4", "description": "four runs as one SLURM array",
-    "base": {"N": 512, "e": 0.9, "tau_c": 0.001, "strain_equil": 0.3, "strain_sample": 3, "seed": 5},
+    "base": {"N": 1024, "e": 0.9, "tau_c": 0.001, "strain_equil": 0.3, "strain_sample": 3, "seed": 5},
     "sweep": {"product": [{"phi": [0.70, 0.72, 0.74, 0.76]}]},
     "run": {"checkpoint_interval_s": 0.2, "slurm": {"array_throttle": 4, "partition": "ci"}}})");
   const fs::path ws = d / "ws";
@@ -97,9 +97,9 @@ TEST(Slurm, ArrayOfFourRunsOneCancelledAndResumed) {
     return fs::exists(ws / "runs" / victim / "checkpoint.h5") || fs::exists(ws / "runs" / victim / "summary.json");
   }, 90)) << "task " << job << "_0 never checkpointed: " << squeue_state(job + "_0");
   ASSERT_FALSE(fs::exists(ws / "runs" / victim / "summary.json")) << "the run finished before it could be cancelled";
+  ASSERT_EQ(run_command("scancel " + job + "_0").exit_code, 0);
   auto st = run_command(jamflow_command("status --workspace " + ws.string()));
   EXPECT_NE(st.out.find("slurm jobs " + job), std::string::npos) << st.out;
-  ASSERT_EQ(run_command("scancel " + job + "_0").exit_code, 0);
   ASSERT_TRUE(eventually([&] { return queue_empty(job); }, 120)) << run_command("squeue -t all").out;
   EXPECT_EQ(squeue_state(job + "_0"), "CANCELLED");
   EXPECT_FALSE(fs::exists(ws / "runs" / victim / "summary.json"));
