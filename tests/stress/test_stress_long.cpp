@@ -1,0 +1,50 @@
+// Numerical-stability stress suite, long form (issue 7): the same limits at sizes and
+// strains that take minutes; labels "stress" and "long", run on demand (ctest -L long).
+
+#include "stress_support.hpp"
+
+using namespace stress;
+
+TEST(StressLongN, TwoHundredThousandParticles) {
+  // N = 200 000 bidisperse at φ = 0.8: preparation plus ~60 sheared steps; finite values,
+  // Σ v_y at round-off × N.
+  const Case c = run_case({{"N", 200000}, {"phi", 0.80}, {"e", 0.9}, {"tau_c", 1e-2}, {"dispersity", "bi"},
+                           {"strain_equil", 0.0}, {"strain_sample", 0.05}, {"sample_every", 10}, {"seed", 11}});
+  expect_done_and_sensible(c);
+  expect_vy_momentum_conserved(c);
+  std::printf("N=200000: wall %.1f s, steps %lld\n", c.seconds, c.out.summary["steps"].get<long long>());
+}
+
+TEST(StressLongLeesEdwards, Strain1000AtSoftTauC) {
+  // τ_c* = 1e-2, N = 64: ~1.1e6 steps, the offset wraps 1000 times.
+  const Case c = run_case({{"N", 64}, {"phi", 0.5}, {"dispersity", "mono"}, {"e", 0.9}, {"tau_c", 1e-2},
+                           {"strain_equil", 0.0}, {"strain_sample", 1000.0}, {"sample_every", 100},
+                           {"seed", 5}});
+  expect_done_and_sensible(c);
+  expect_offset_precise(c);
+  expect_vy_momentum_conserved(c);
+}
+
+TEST(StressLongTauC, VeryStiffLongerStrain) {
+  // τ_c* = 1.11e-6 at N = 256: strain 2e-3 ≈ 2e4 steps.
+  const Case c = run_case({{"N", 256}, {"phi", 0.80}, {"e", 0.9}, {"tau_c", 1.11e-6}, {"dispersity", "bi"},
+                           {"strain_equil", 0.0}, {"strain_sample", 2e-3}, {"sample_every", 20}, {"seed", 2}});
+  expect_done_and_sensible(c);
+  expect_vy_momentum_conserved(c);
+}
+
+TEST(StressLongPhi, FarAboveJammingLarger) {
+  const Case c = run_case({{"N", 1024}, {"phi", 0.95}, {"e", 0.9}, {"tau_c", 1e-2}, {"dispersity", "bi"},
+                           {"strain_equil", 0.5}, {"strain_sample", 1.0}, {"seed", 4}});
+  expect_done_or_clean_failure(c);
+  if (c.out.status == RunStatus::done) {
+    EXPECT_GT(mean_of(c.out.summary, "Z"), 4.0);
+    expect_vy_momentum_conserved(c);
+  }
+}
+
+TEST(StressLongSizeRatio, OneToTenLarger) {
+  const Case c = run_case({{"N", 2048}, {"phi", 0.80}, {"e", 0.9}, {"tau_c", 1e-2}, {"dispersity", "bi"},
+                           {"size_ratio", 0.1}, {"strain_equil", 0.5}, {"strain_sample", 1.0}, {"seed", 4}});
+  expect_done_or_clean_failure(c);
+}
