@@ -45,15 +45,21 @@ inline double advance_offset(double offset, double gamma_dot, double L, double d
   return offset;
 }
 
-/// The displacement of each of the 9 images (codes of NeighbourList::image) at the current
+/// Image codes: code = 5 (s_y + 1) + (s_x + 2). s_x spans −2 … 2 because the x distance of
+/// an image above or below is taken after its ±δ shift, with δ ∈ [0, L): x_i − x_j − s_y δ
+/// lies in (−2L, 2L), so its nearest periodic copy can be two boxes away.
+inline constexpr int image_count = 15;
+inline constexpr std::uint8_t own_image = 7;  ///< s_y = s_x = 0: j itself
+
+/// The displacement of each image (codes of NeighbourList::image) at the current
 /// offset: r_ij = r_i − r_j − (x[c], y[c]), v_ij = v_i − v_j − (vx[c], 0).
 struct ImageTable {
-  double x[9], y[9], vx[9];
+  double x[image_count], y[image_count], vx[image_count];
   /// `offset` as seen by the list: δ + (wraps since the build) L.
   ImageTable(double L, double offset, double gamma_dot) {
     for (int sy = -1; sy <= 1; ++sy)
-      for (int sx = -1; sx <= 1; ++sx) {
-        const int c = 3 * (sy + 1) + (sx + 1);
+      for (int sx = -2; sx <= 2; ++sx) {
+        const int c = 5 * (sy + 1) + (sx + 2);
         x[c] = sy * offset + sx * L;
         y[c] = sy * L;
         vx[c] = sy * gamma_dot * L;
@@ -62,7 +68,7 @@ struct ImageTable {
 };
 
 inline std::uint8_t image_code(const PairVector& r) {
-  return static_cast<std::uint8_t>(3 * (static_cast<int>(r.shift) + 1) + (static_cast<int>(r.shift_x) + 1));
+  return static_cast<std::uint8_t>(5 * (static_cast<int>(r.shift) + 1) + (static_cast<int>(r.shift_x) + 2));
 }
 
 /// Position and velocity of particle k brought into the box (for profiles, snapshots and the

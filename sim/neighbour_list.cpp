@@ -89,7 +89,7 @@ void build_neighbour_list(State& s) {
     const double cut = 0.5 * (s.diameter[a] + s.diameter[b]) + list.skin;
     if (r.dx * r.dx + r.dy * r.dy < cut * cut) {
       const std::uint8_t code = image_code(r);
-      if (code == 4) {
+      if (code == own_image) {
         list.i.push_back(a);
         list.j.push_back(b);
       } else {
@@ -126,7 +126,7 @@ void build_neighbour_list(State& s) {
   list.interior = list.i.size();
   list.i.insert(list.i.end(), bi.begin(), bi.end());
   list.j.insert(list.j.end(), bj.begin(), bj.end());
-  list.image.assign(list.interior, 4);
+  list.image.assign(list.interior, own_image);
   list.image.insert(list.image.end(), bcode.begin(), bcode.end());
   set_pair_ranges(s);
   list.in_contact.assign(list.i.size(), 0);

@@ -13,7 +13,7 @@ namespace jamflow::sim {
 namespace {
 
 /// Pairs [begin, end) of the list, forces added into fx, fy. Shifted: the pairs see an
-/// image of j (code != 4), displaced as ImageTable says.
+/// image of j (code != own_image), displaced as ImageTable says.
 template <bool Virial, bool Track, bool Shifted>
 void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, const ImageTable& images,
                 std::size_t begin, std::size_t end, double* __restrict fx, double* __restrict fy, PairSums& sums) {

@@ -12,12 +12,13 @@ namespace jamflow::sim {
 struct NeighbourList {
   std::vector<std::int32_t> i, j;
   std::vector<std::uint8_t> in_contact;  ///< overlapping at the last force evaluation
-  /// Which image of j pair k sees, fixed at the build: code = 3 (s_y + 1) + (s_x + 1), the
-  /// image sitting s_y boxes up (x shifted by s_y δ, v_x by s_y γ̇L) and s_x boxes right.
+  /// Which image of j pair k sees, fixed at the build: code = 5 (s_y + 1) + (s_x + 2), the
+  /// image sitting s_y boxes up (x shifted by s_y δ, v_x by s_y γ̇L) and s_x ∈ [−2, 2] boxes
+  /// right (lees_edwards_box.hpp).
   /// Valid because particles are wrapped back into the box only at builds.
   std::vector<std::uint8_t> image;
   std::vector<double> sigma;  ///< σ_ij of each pair (contact range), from the diameters
-  /// Pairs [0, interior) see j itself (image code 4): the pair loop skips the image shift there.
+  /// Pairs [0, interior) see j itself (image code own_image): the pair loop skips the image shift there.
   std::size_t interior = 0;
   double skin = 0.2;
   double sigma_max = 1.0;                ///< largest σ_ij, the contact range

@@ -10,6 +10,7 @@
 #include "sim/integrator.hpp"
 #include "sim/lees_edwards_box.hpp"
 #include "sim/neighbour_list.hpp"
+#include "sim/pair_forces.hpp"
 #include "sim/preparation.hpp"
 
 using namespace jamflow::sim;
@@ -133,4 +134,28 @@ TEST(NeighbourList, StaysValidUnderShearAndRebuildsRarely) {
     const double naive = 0.5 * s.list.skin / (gamma_dot * 0.5 * s.L * 0.2);
     EXPECT_GT(steps_per_build, 1.25 * naive) << "gamma_dot " << gamma_dot << ": naive " << naive;
   }
+}
+
+TEST(LeesEdwards, ContactAcrossTheTopAtLargeOffsetUsesTheImageTwoBoxesAway) {
+  // L = 10, δ = 9.9: j near the bottom right at x = 9.85 has its image above at
+  // x = 9.85 + 9.9 − 20 = −0.25, i.e. next to i at x = 0.05: x_i − x_j − δ = −19.7 needs
+  // s_x = −2. A 3×3 image code aliased this pair to the image on the right (same row) and
+  // the contact was lost, so the disks ran into each other (overlap failures in long runs).
+  State s;
+  s.resize(2);
+  s.L = 10;
+  s.offset = 9.9;
+  s.gamma_dot = 0;
+  s.x = {0.05, 9.85};
+  s.y = {4.8, -4.8};
+  s.diameter = {1.0, 1.0};
+  build_neighbour_list(s);
+  ASSERT_EQ(s.list.i.size(), 1u);
+  const PairSums sums = compute_pair_forces(s, SpringDashpot{0.0}, true, false);
+  EXPECT_EQ(sums.contacts, 1);
+  // r_ij = (0.3, −0.4), r = 0.5, overlap 0.5: f = k δ = 0.5 along r̂ on i (current order).
+  const int i = s.id[0] == 0 ? 0 : 1;
+  EXPECT_NEAR(s.fx[i], 0.5 * 0.3 / 0.5, 1e-12);
+  EXPECT_NEAR(s.fy[i], 0.5 * -0.4 / 0.5, 1e-12);
+  EXPECT_NEAR(s.fx[1 - i], -s.fx[i], 1e-15);
 }
