@@ -6,29 +6,31 @@
 using namespace stress;
 
 TEST(StressLongN, TwoHundredThousandParticles) {
-  // N = 200 000 bidisperse at φ = 0.8: preparation plus ~60 sheared steps; finite values,
+  // N = 200 000 bidisperse at φ = 0.8: preparation (most of the ~130 s) plus ~56 sheared steps; finite values,
   // Σ v_y at round-off × N.
   const Case c = run_case({{"N", 200000}, {"phi", 0.80}, {"e", 0.9}, {"tau_c", 1e-2}, {"dispersity", "bi"},
                            {"strain_equil", 0.0}, {"strain_sample", 0.05}, {"sample_every", 10}, {"seed", 11}});
   expect_done_and_sensible(c);
   expect_vy_momentum_conserved(c);
-  std::printf("N=200000: wall %.1f s, steps %lld\n", c.seconds, c.out.summary["steps"].get<long long>());
+  report("N=200000", c);
 }
 
 TEST(StressLongLeesEdwards, Strain1000AtSoftTauC) {
-  // τ_c* = 1e-2, N = 64: ~1.1e6 steps, the offset wraps 1000 times.
-  const Case c = run_case({{"N", 64}, {"phi", 0.5}, {"dispersity", "mono"}, {"e", 0.9}, {"tau_c", 1e-2},
+  // τ_c* = 1e-2, N = 256 dense bidisperse: ~1.1e6 steps, the offset wraps 1000 times.
+  const Case c = run_case({{"N", 256}, {"phi", 0.8}, {"dispersity", "bi"}, {"e", 0.9}, {"tau_c", 1e-2},
                            {"strain_equil", 0.0}, {"strain_sample", 1000.0}, {"sample_every", 100},
                            {"seed", 5}});
+  report("strain 1000, N=256", c);
   expect_done_and_sensible(c);
   expect_offset_precise(c);
   expect_vy_momentum_conserved(c);
 }
 
 TEST(StressLongTauC, VeryStiffLongerStrain) {
-  // τ_c* = 1.11e-6 at N = 256: strain 2e-3 ≈ 2e4 steps.
-  const Case c = run_case({{"N", 256}, {"phi", 0.80}, {"e", 0.9}, {"tau_c", 1.11e-6}, {"dispersity", "bi"},
-                           {"strain_equil", 0.0}, {"strain_sample", 2e-3}, {"sample_every", 20}, {"seed", 2}});
+  // τ_c* = 1.11e-6 at N = 1024: strain 1e-2 ≈ 1e5 steps.
+  const Case c = run_case({{"N", 1024}, {"phi", 0.80}, {"e", 0.9}, {"tau_c", 1.11e-6}, {"dispersity", "bi"},
+                           {"strain_equil", 0.0}, {"strain_sample", 1e-2}, {"sample_every", 20}, {"seed", 2}});
+  report("tau_c=1.11e-6, N=1024", c);
   expect_done_and_sensible(c);
   expect_vy_momentum_conserved(c);
 }
@@ -36,6 +38,7 @@ TEST(StressLongTauC, VeryStiffLongerStrain) {
 TEST(StressLongPhi, FarAboveJammingLarger) {
   const Case c = run_case({{"N", 1024}, {"phi", 0.95}, {"e", 0.9}, {"tau_c", 1e-2}, {"dispersity", "bi"},
                            {"strain_equil", 0.5}, {"strain_sample", 1.0}, {"seed", 4}});
+  report("phi=0.95, N=1024", c);
   expect_done_or_clean_failure(c);
   if (c.out.status == RunStatus::done) {
     EXPECT_GT(mean_of(c.out.summary, "Z"), 4.0);
@@ -46,5 +49,6 @@ TEST(StressLongPhi, FarAboveJammingLarger) {
 TEST(StressLongSizeRatio, OneToTenLarger) {
   const Case c = run_case({{"N", 2048}, {"phi", 0.80}, {"e", 0.9}, {"tau_c", 1e-2}, {"dispersity", "bi"},
                            {"size_ratio", 0.1}, {"strain_equil", 0.5}, {"strain_sample", 1.0}, {"seed", 4}});
+  report("size_ratio=0.1, N=2048", c);
   expect_done_or_clean_failure(c);
 }
