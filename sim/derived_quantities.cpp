@@ -30,8 +30,11 @@ Derived derive(const Parameters& p) {
 }
 
 std::string engine_version() {
-  // The library version plus the commit: a changed engine marks earlier runs stale.
-  return fmt::format("jamflow-sim {} ({})", jamflow::version, jamflow::git_commit);
+  // What marks earlier runs stale: the engine's numerical revision, bumped by hand with any
+  // change that alters result bits (physics, integrator, summation order). Not the git
+  // commit: a commit elsewhere (a report, a test) must not orphan finished runs. The commit
+  // and build are recorded beside each run for provenance (campaign's engine.json).
+  return fmt::format("jamflow-sim {} (revision {})", jamflow::version, engine_revision);
 }
 
 }  // namespace jamflow::sim

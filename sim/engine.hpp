@@ -74,8 +74,14 @@ struct Derived {
 };
 Derived derive(const Parameters& p);
 
+/// The engine's numerical revision: bump it with every change that alters result bits (the
+/// contact law, the integrator, the summation order, the preparation protocol).
+/// Revision 2: Lees–Edwards image codes span s_x = −2 … 2 (contacts across the sheared
+/// boundary at large offsets were lost in revision 1).
+inline constexpr int engine_revision = 2;
+
 /// Engine version recorded in every run (outside the run's hash); a different value marks a
-/// run "stale".
+/// run "stale". It names the revision, not the git commit, so unrelated commits keep runs.
 std::string engine_version();
 
 /// Files of one run. Empty paths mean "do not write it".
