@@ -52,3 +52,14 @@ TEST(StressLongSizeRatio, OneToTenLarger) {
   report("size_ratio=0.1, N=2048", c);
   expect_done_or_clean_failure(c);
 }
+
+TEST(StressLongLeesEdwards, SmallBoxSlowShear) {
+  // The small-box case of the short form at τ_c* = 1e-3: T ≈ 1e-6 (speeds ≈ 0.001), so an
+  // overlap beyond 0.3 σ is out of reach of the dynamics altogether (~4.4e6 steps to strain 400).
+  const Case c = run_case({{"N", 16}, {"phi", 0.3}, {"dispersity", "mono"}, {"e", 0.9}, {"tau_c", 1e-3},
+                           {"strain_equil", 0.0}, {"strain_sample", 400.0}, {"sample_every", 100}, {"seed", 7}});
+  report("strain 400, N=16, tau_c=1e-3", c);
+  expect_done_and_sensible(c);
+  expect_offset_precise(c);
+  expect_vy_momentum_conserved(c);
+}

@@ -186,12 +186,10 @@ TEST(StressLeesEdwards, Strain1000SmallBox) {
   // N = 16 at φ = 0.3: L = 6.47, about 5 contact ranges. The sheared gas has T ≈ 8e-5
   // (thermal speed ≈ 0.009, relative Lees–Edwards speed γ̇L ≈ 0.03), so a 0.3 σ overlap
   // (a head-on speed of 0.42) cannot arise from the dynamics: an "overlap" failure here means
-  // a contact was missed for many steps.
+  // a contact was missed for many steps. (Engine 4a183b2b69f0 failed here at strain 86: a pair
+  // whose nearest image was two boxes away in x was aliased; fixed by commit 5ccd27c.)
   const Case c = run_case(long_strain(16));
   report("strain 1000, N=16", c);
-  if (c.out.status == RunStatus::failed && c.out.summary["failure"]["quantity"] == "overlap")
-    GTEST_SKIP() << "known engine defect: overlap failure in a dilute small box (missed contact?): "
-                 << c.out.summary["failure"].dump() << " at strain " << c.out.summary["strain"];
   check_long_strain(c);
 }
 
