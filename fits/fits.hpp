@@ -51,7 +51,9 @@ struct FitRequest {
   /// --fix k=v. "A/phi_max" = 2 (from --fix A=2*phi_max) ties P_d's A to 2·phi_max;
   /// "breakpoints" = n fixes the collapse's spline breakpoints.
   std::map<std::string, double> fixed;
-  std::string tau_col = "tau_c";                    ///< collapse
+  /// collapse: the τ_c* column; law models: points at several values of it are refused as
+  /// mixed curves, unless it is the x column itself (a curve along τ_c*) or empty
+  std::string tau_col = "tau_c";
   bool free_exponents = false;                      ///< collapse
 };
 

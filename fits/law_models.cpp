@@ -75,8 +75,10 @@ nlohmann::json fit_law(const Table& table, const FitRequest& request, const LawM
   std::vector<Series> full;
   for (const auto& e : es) {
     const Table g = e ? table.where("e", fmt::format("{}", *e)) : table;
-    // Points at several τ_c* are different curves, not one: refuse to mix them.
-    if (const auto taus = distinct(g, request.tau_col); taus.size() > 1)
+    // Points at several τ_c* are different curves, not one: refuse to mix them — unless the
+    // curve runs along τ_c* itself (x is the τ column, e.g. the plateau P* ~ τ_c*^−4/5).
+    const bool along_tau = request.tau_col.empty() || request.tau_col == request.x;
+    if (const auto taus = along_tau ? std::vector<double>{} : distinct(g, request.tau_col); taus.size() > 1)
       throw FitInputError(fmt::format("model {}: {}{} values of '{}' in one curve; select one with "
                                       "--where {}=...", model.name, e ? fmt::format("e = {} has ", *e) : "",
                                       taus.size(), request.tau_col, request.tau_col));

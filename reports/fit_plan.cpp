@@ -124,6 +124,7 @@ std::vector<FitRecord> plan_fits(const FigureSpec& spec, const CampaignData& dat
         f.table_file = fmt::format("tables/{}.plateau.csv", data.name);
         f.derived = derived;
         f.request.x = "minus_tau_c";
+        f.request.tau_col = "minus_tau_c";  // the curve runs along τ_c*: no one-τ_c* guard
         f.request.y = y;
         f.request.fixed["phi_c"] = 0;
         // Every τ_c* point: the automatic window would want more points than τ_c* values.

@@ -12,11 +12,16 @@ function(jamflow_test name)
     JAMFLOW_BINARY="$<TARGET_FILE:jamflow>"
     JAMFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
-  # PROPERTIES flattens lists: escape the separators so every label reaches CTest.
-  string(REPLACE ";" "\\;" labels "${T_LABELS}")
   gtest_discover_tests(${name}
-    PROPERTIES LABELS "${labels}" TIMEOUT ${T_TIMEOUT}
+    PROPERTIES TIMEOUT ${T_TIMEOUT}
     DISCOVERY_TIMEOUT 60)
+  # Labels are set after discovery: gtest_discover_tests writes its PROPERTIES into the
+  # generated script as bare words, so a list ("stress;long") kept only its first label.
+  # The generated script defines ${name}_TESTS; this include runs after it.
+  set(labels_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+  file(WRITE "${labels_file}"
+    "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_file}")
 endfunction()
 
 add_subdirectory(sim)

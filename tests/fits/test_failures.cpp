@@ -200,3 +200,34 @@ TEST(Failures, CrossoverTooFewPoints) {
   b.column("P_star_err", {1, 1, 1, 1});
   expect_fit_error([&] { fit(b.t, req("crossover")); }, "too few points");
 }
+
+TEST(Failures, SeveralTauCInOneCurveAreRefusedUnlessTheCurveRunsAlongTauC) {
+  // P* at five τ_c* and one φ: as a function of φ these are five curves (refused); as a
+  // function of −τ_c* (the plateau P* = c (0 − (−τ_c*))^−x) one curve, which must fit and
+  // recover the exponent 4/5 the data were made with (2% noise: within 3 standard errors).
+  const std::vector<double> tau = {1.11e-3, 6.24e-4, 3.51e-4, 1.97e-4, 1.11e-4};
+  std::vector<double> minus_tau, p, perr, phi;
+  Rng rng(53);
+  for (double t : tau) {
+    const double truth = 0.5 * std::pow(t, -0.8);
+    minus_tau.push_back(-t);
+    p.push_back(truth * (1 + 0.02 * rng.normal()));
+    perr.push_back(0.02 * truth);
+    phi.push_back(0.85);
+  }
+  TableBuilder b;
+  b.column("phi", phi);
+  b.column("tau_c", tau);
+  b.column("minus_tau_c", minus_tau);
+  b.column("P_star", p);
+  b.column("P_star_err", perr);
+  expect_input_error([&] { fit(b.t, req("power_law")); }, "values of 'tau_c' in one curve");
+
+  FitRequest along = req("power_law");
+  along.x = "minus_tau_c";
+  along.tau_col = "minus_tau_c";
+  along.fixed["phi_c"] = 0;
+  along.window = std::make_pair(-1.0, 0.0);
+  const nlohmann::json j = fit(b.t, along);
+  EXPECT_NEAR(j["x"]["value"].get<double>(), 0.8, 3 * j["x"]["err"].get<double>());
+}
