@@ -27,7 +27,7 @@ struct FigureRow {
 struct FigureTable {
   std::vector<FigureRow> rows;
 
-  /// The documented header (docs/readme-reports.md): panel,kind,series,N,e,tau_c,phi,seed,
+  /// The documented header (README.md, "What the report contains"): panel,kind,series,N,e,tau_c,phi,seed,
   /// x,x_err,y,y_err,size,run_id.
   static const std::vector<std::string>& columns();
   std::string to_csv() const;

@@ -193,7 +193,7 @@ inline void expect_done_or_clean_failure(const Case& c) {
   }
 }
 
-/// One line per case for the table of measured outcomes in docs/readme-stress.md.
+/// One line per case for the table of measured outcomes in README.md (stress suite section).
 inline void report(const char* name, const Case& c) {
   const auto& s = c.out.summary;
   std::string f = s.contains("failure") ? s["failure"].dump() : "";
