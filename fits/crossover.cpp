@@ -37,7 +37,7 @@ struct Split {
 
 Law fit_law_part(const Series& s, double exponent) {
   DivergenceSpec spec;
-  spec.critical = "c";
+  spec.critical = std::string("c");  // move-assign: GCC 12 -Wrestrict false positive (PR 105329) on = "c"
   spec.branches.push_back({s, "k", exponent, std::nullopt});
   const auto f = fit_divergence(spec, {});
   Law l;
