@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "campaign/atomic_file.hpp"
 #include "commands.hpp"
 #include "fits/fits.hpp"
 
@@ -60,21 +61,12 @@ void parse_fix(const std::string& s, fits::FitRequest& r) {
   throw BadOption(fmt::format("--fix '{}': value '{}' is not a number (or FACTOR*phi_max)", s, v));
 }
 
-// Written to a temporary name in the same directory, then renamed: never half a file.
+// Through the project's one atomic writer (never half a file); its error names the path.
 void write_atomically(const std::string& path, const std::string& text, const char* option) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw BadOption(fmt::format("{} '{}': cannot write", option, path));
-    out << text;
-    out.flush();
-    if (!out) throw BadOption(fmt::format("{} '{}': write failed", option, path));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw BadOption(fmt::format("{} '{}': cannot rename into place", option, path));
+  try {
+    campaign::write_file_atomic(path, text);
+  } catch (const std::runtime_error& e) {
+    throw BadOption(fmt::format("{} '{}': {}", option, path, e.what()));
   }
 }
 

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "campaign/atomic_file.hpp"
 #include "commands.hpp"
 #include "sim/engine.hpp"
 
@@ -34,21 +35,6 @@ bool apply_set(nlohmann::json& j, const std::string& kv) {
   auto parsed = nlohmann::json::parse(text, nullptr, false);
   j[key] = parsed.is_discarded() ? nlohmann::json(text) : parsed;
   return true;
-}
-
-void write_text_atomically(const std::filesystem::path& target, const std::string& text) {
-  const auto tmp = target.parent_path() / fmt::format(".{}.tmp", target.filename().string());
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << text;
-    f.flush();
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  if (FILE* f = std::fopen(tmp.c_str(), "rb")) {
-    fsync(fileno(f));
-    std::fclose(f);
-  }
-  std::filesystem::rename(tmp, target);
 }
 
 }  // namespace
@@ -123,7 +109,7 @@ int cmd_sim(const SimOptions& o) {
   const std::string text = out.summary.dump(2);
   if (!o.out_dir.empty()) {
     try {
-      write_text_atomically(std::filesystem::path(o.out_dir) / "summary.json", text + "\n");
+      campaign::write_file_atomic(std::filesystem::path(o.out_dir) / "summary.json", text + "\n");
     } catch (const std::exception& e) {
       fmt::print(stderr, "jamflow sim: {}\n", e.what());
       return 1;

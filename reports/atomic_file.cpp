@@ -1,41 +1,24 @@
 #include "reports/atomic_file.hpp"
 
-#include <unistd.h>
-
 #include <fmt/core.h>
 
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "campaign/atomic_file.hpp"
+
 namespace jamflow::reports {
 
+// One atomic writer for the whole project (campaign/atomic_file: temporary, fsync, rename,
+// fsync of the directory); reports only add the parent directories a figure tree needs.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
-  namespace fs = std::filesystem;
-  if (path.has_parent_path()) fs::create_directories(path.parent_path());
-  // The pid keeps two processes writing the same report from sharing a temporary file.
-  const fs::path tmp = path.string() + fmt::format(".tmp{}", static_cast<long>(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw std::runtime_error(fmt::format("cannot rename into {}", path.string()));
-  }
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  campaign::write_file_atomic(path, std::string(content));
 }
 
 std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("cannot read {}", path.string()));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  if (auto text = campaign::read_file(path)) return *std::move(text);
+  throw std::runtime_error(fmt::format("cannot read {}", path.string()));
 }
 
 }  // namespace jamflow::reports
