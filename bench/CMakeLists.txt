@@ -1,3 +1,7 @@
 # Benchmarks (Google Benchmark). bench_engine: particle-steps per second of the engine.
 add_executable(bench_engine bench_engine.cpp)
 target_link_libraries(bench_engine PRIVATE jamflow_sim jamflow_options benchmark::benchmark)
+
+# Run time against error (issue 7, bench/study): finite-Δt restitution and the study driver.
+add_executable(restitution_vs_dt study/restitution_vs_dt.cpp)
+target_link_libraries(restitution_vs_dt PRIVATE jamflow_sim jamflow_options)
