@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 
 namespace jamflow::reports {
 namespace {
@@ -30,13 +31,36 @@ std::string kind_of(const FigureTable& t, const std::string& panel, const std::s
   return "data";
 }
 
+// The paper's Fig. "phase" names its two regions: "-1" (Eqs. Pd, etad) at low φ, left of the
+// crossover φ_×(e), and "OH" (Eqs. scaling:P, scaling:eta) between φ_× and φ_J. "-1" sits at
+// the left edge; "OH" midway between φ_× and φ_J at the most dissipative e, where OH is widest.
+std::string phase_region_labels(const FigureTable& t) {
+  std::optional<FigureRow> widest_cross;
+  for (const auto& r : t.rows)
+    if (r.series.rfind("crossover", 0) == 0 && (!widest_cross || r.y > widest_cross->y)) widest_cross = r;
+  std::string s = "unset label\n";
+  if (!widest_cross) return s;
+  const double y = widest_cross->y;
+  s += fmt::format("set label 11 \"-1\" at graph 0.04, first {} font ',14'\n", y * 0.7);
+  for (const auto& r : t.rows)
+    if (r.series.rfind("phi_J", 0) == 0 && r.e && widest_cross->e && *r.e == *widest_cross->e &&
+        r.x > widest_cross->x) {
+      s += fmt::format("set label 12 \"OH\" at first {}, first {} center font ',14'\n",
+                       0.5 * (widest_cross->x + r.x), y * 0.7);
+      break;
+    }
+  return s;
+}
+
 std::string panel_body(const FigureSpec& spec, const PanelSpec& p, const FigureTable& t,
                        const std::string& stem, size_t n_panels) {
   std::string s;
   s += fmt::format("set title {}\n", quote(n_panels > 1 ? "(" + p.id + ")" : ""));
   s += fmt::format("set xlabel {}\nset ylabel {}\n", quote(p.xlabel), quote(p.ylabel));
-  // The phase diagram's points fill the plot: its legend goes beside it.
-  s += spec.kind == FigureKind::phase ? "set key outside right top\n" : "set key inside top left\n";
+  // The phase diagram's points fill the plot: its legend goes below it.
+  s += spec.kind == FigureKind::phase ? "set key below font ',9' maxrows 3\n"
+                                      : "set key inside top left\n";
+  if (spec.kind == FigureKind::phase) s += phase_region_labels(t);
   s += p.log_x ? "set logscale x\n" : "unset logscale x\n";
   s += p.log_y ? "set logscale y\n" : "unset logscale y\n";
   s += spec.kind == FigureKind::profile_snapshot && p.id == "b" ? "set size ratio -1\n"
@@ -53,7 +77,9 @@ std::string panel_body(const FigureSpec& spec, const PanelSpec& p, const FigureT
     const std::string src = fmt::format("'{}.dat' index {} ", stem, k);
     std::string style;
     if (kind == "data" && spec.kind == FigureKind::phase)
-      style = "using 1:2:4 with xerrorbars pt 7 ps 0.8";
+      // The crossover points are the boundary between the regions: join them.
+      style = name.rfind("crossover", 0) == 0 ? "using 1:2:4 with xerrorlines lw 1.5 pt 7 ps 0.8"
+                                              : "using 1:2:4 with xerrorbars pt 7 ps 0.8";
     else if (kind == "data")
       style = "using 1:2:3 with yerrorbars pt 7 ps 0.6";
     else if (kind == "particle")
@@ -80,7 +106,9 @@ std::string gnuplot_script(const FigureSpec& spec, const FigureTable& table,
   std::string body = fmt::format("set multiplot layout 1,{} title {}\n", n, quote(title));
   for (const auto& p : spec.panels) body += panel_body(spec, p, table, spec.stem, n);
   body += "unset multiplot\n";
-  const int w = 620 * static_cast<int>(n), h = 480;
+  // The phase diagram's legend sits below the plot: give it the room.
+  const bool phase = spec.kind == FigureKind::phase;
+  const int w = phase ? 720 : 620 * static_cast<int>(n), h = phase ? 600 : 480;
   std::string s = fmt::format(
       "# Figure {} of Otsuki, Hayakawa, Luding (2010), written by `jamflow report`.\n"
       "# Data: {}.dat (the points of {}.csv, one index block per series). Run: gnuplot {}.gp\n"
