@@ -1,0 +1,197 @@
+#include "study_plan.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <stdexcept>
+#include <utility>
+
+#include "sim/engine.hpp"
+
+namespace jamflow::study {
+
+namespace {
+
+/// Sizes of one scale. "full" is what fits the CPU budget of the study on the shared
+/// 2-core machine (~22 CPU minutes); "small" exercises every code path in about a minute.
+struct Scale {
+  int N_base;                       ///< N of the base runs and of the Δt reference
+  double equil, sample;             ///< strains of the base runs (and of the Δt reference)
+  int seeds;                        ///< seeds of the base, Δt and calibration runs
+  std::vector<std::pair<int, int>> N_seeds;  ///< finite-size scan: (N, seeds) at Δt = 0.2
+  std::vector<double> equils;       ///< transient scan (sampled strain `transient_sample`)
+  double transient_sample;
+  int transient_seeds;
+  std::vector<double> samples;      ///< sampling-length scan (transient `equil`)
+  int sampling_seeds;
+  std::vector<double> skins;
+  double skin_sample;
+  int skin_seeds;
+  int threads_N;                    ///< threads scan: bi φ = 0.80 only
+  double threads_equil, threads_sample;
+  double adaptive_target, adaptive_max;
+  int adaptive_seeds;
+  int stiff_N;                      ///< τ_c* = 1.11e-4 Δt scan
+  double stiff_equil, stiff_sample;
+  int stiff_seeds;
+  std::vector<std::string> stiff_states;
+};
+
+Scale scale_named(const std::string& name) {
+  if (name == "small")
+    return {256, 0.5, 1.0, 2, {{128, 2}, {256, 2}, {512, 2}}, {0, 0.5}, 1.0, 2, {0.5, 1.0}, 3,
+            {0.2, 0.4}, 0.5, 1, 1024, 0.2, 0.5, 0.05, 4, 2, 128, 0.2, 0.3, 1, {"bi_phi0.80_e0.9"}};
+  if (name == "full")
+    return {2401, 2.0, 8.0, 3, {{256, 8}, {1024, 4}, {2401, 3}, {8000, 2}, {20000, 1}},
+            {0, 0.5, 1, 2, 4}, 4.0, 3, {0.5, 1, 2, 4, 8}, 6, {0.1, 0.2, 0.3, 0.5}, 4.0, 2,
+            20000, 1.0, 2.0, 0.01, 16.0, 6, 512, 1.0, 2.0, 2, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"}};
+  throw std::invalid_argument("scale must be small or full, not " + name);
+}
+
+// Single-core CPU-time rates measured by bench_engine (README "Speed", N = 2401, revision 2).
+const std::vector<StatePoint> state_points = {
+    {"mono_phi0.50_e0.99", "mono", 0.50, 0.99, 1.26e8},
+    {"bi_phi0.80_e0.9", "bi", 0.80, 0.9, 1.1e8},
+    {"bi_phi0.84_e0.9", "bi", 0.84, 0.9, 3.6e7},
+};
+
+constexpr double tau_c_main = 1.11e-3, tau_c_stiff = 1.11e-4;
+
+struct Builder {
+  Plan plan;
+  std::map<std::string, std::size_t> index;
+
+  /// Adds (or reuses) the job and files it under `group`.
+  void add(Group& group, const StatePoint& s, nlohmann::json params) {
+    params["dispersity"] = s.dispersity;
+    params["phi"] = s.phi;
+    params["e"] = s.e;
+    const std::string key = job_key(params);
+    group.keys.push_back(key);
+    if (index.count(key)) return;
+    // Validate now: a plan with a refused point fails before any CPU is spent.
+    const sim::Parameters p = sim::parameters_from_json(params);
+    const sim::Derived d = sim::derive(p);
+    const double strain = p.strain_equil + (p.target_rel_error > 0 ? 0.5 * p.strain_max : p.strain_sample);
+    const double steps = strain / (d.gamma_dot * p.dt) + 100 / p.dt;  // + the elastic preparation
+    Job job{key, s.name, params, p.threads > 1, p.N * steps / s.rate};
+    index[key] = plan.jobs.size();
+    plan.jobs.push_back(std::move(job));
+  }
+};
+
+nlohmann::json base_params(const Scale& sc, int seed) {
+  return {{"N", sc.N_base}, {"tau_c", tau_c_main}, {"dt", 0.2}, {"skin", 0.2},
+          {"restitution_calibration", "none"}, {"threads", 1}, {"seed", seed},
+          {"strain_equil", sc.equil}, {"strain_sample", sc.sample}};
+}
+
+}  // namespace
+
+std::string job_key(const nlohmann::json& params) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const unsigned char c : params.dump()) h = (h ^ c) * 1099511628211ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+const Job* Plan::find(const std::string& key) const {
+  for (const Job& j : jobs)
+    if (j.key == key) return &j;
+  return nullptr;
+}
+
+Plan make_plan(const std::string& scale) {
+  const Scale sc = scale_named(scale);
+  Builder b;
+  b.plan.scale = scale;
+  b.plan.states = state_points;
+  b.plan.adaptive_target = sc.adaptive_target;
+  b.plan.strain_equil = sc.equil;
+  b.plan.N_base = sc.N_base;
+  Group dt{"dt", "dt", "", 0.02, {}}, dt_discrete{"dt_discrete", "dt", "dt", 0.02, {}};
+  Group N{"N", "N", "", static_cast<double>(sc.N_seeds.back().first), {}};
+  Group transient{"transient", "strain_equil", "", sc.equils.back(), {}};
+  Group sampling{"sampling", "strain_sample", "", sc.samples.back(), {}};
+  Group skin{"skin", "skin", "", 0.2, {}}, threads{"threads", "threads", "", 1, {}};
+  // The adaptive runs' bias is against the longest fixed sampling of the same base.
+  Group adaptive{"adaptive", "target_rel_error", "sampling", sc.samples.back(), {}};
+  Group stiff{"stiff_dt", "dt", "", 0.02, {}};
+  for (const StatePoint& s : state_points) {
+    for (int seed = 1; seed <= sc.seeds; ++seed) {
+      for (const double v : {0.02, 0.05, 0.1, 0.2, 0.3, 0.4}) {
+        auto p = base_params(sc, seed);
+        p["dt"] = v;
+        b.add(dt, s, p);
+      }
+      for (const double v : {0.1, 0.2, 0.3, 0.4}) {
+        auto p = base_params(sc, seed);
+        p["dt"] = v;
+        p["restitution_calibration"] = "discrete";
+        b.add(dt_discrete, s, p);
+      }
+    }
+    for (const auto& [n, seeds] : sc.N_seeds)
+      for (int seed = 1; seed <= seeds; ++seed) {
+        auto p = base_params(sc, seed);
+        p["N"] = n;
+        b.add(N, s, p);
+      }
+    for (int seed = 1; seed <= sc.transient_seeds; ++seed)
+      for (const double v : sc.equils) {
+        auto p = base_params(sc, seed);
+        p["strain_equil"] = v;
+        p["strain_sample"] = sc.transient_sample;
+        b.add(transient, s, p);
+      }
+    for (int seed = 1; seed <= sc.sampling_seeds; ++seed)
+      for (const double v : sc.samples) {
+        auto p = base_params(sc, seed);
+        p["strain_sample"] = v;
+        b.add(sampling, s, p);
+      }
+    for (int seed = 1; seed <= sc.skin_seeds; ++seed)
+      for (const double v : sc.skins) {
+        auto p = base_params(sc, seed);
+        p["skin"] = v;
+        p["strain_sample"] = sc.skin_sample;
+        b.add(skin, s, p);
+      }
+    for (int seed = 1; seed <= sc.adaptive_seeds; ++seed) {
+      // The minimum sampled strain is one adaptive check, so the error bar alone decides.
+      auto p = base_params(sc, seed);
+      p["strain_sample"] = 0.5;
+      p["strain_max"] = sc.adaptive_max;
+      p["target_rel_error"] = sc.adaptive_target;
+      b.add(adaptive, s, p);
+    }
+    if (s.name == "bi_phi0.80_e0.9")
+      for (const int t : {1, 2}) {
+        auto p = base_params(sc, 1);
+        p["N"] = sc.threads_N;
+        p["threads"] = t;
+        p["strain_equil"] = sc.threads_equil;
+        p["strain_sample"] = sc.threads_sample;
+        b.add(threads, s, p);
+      }
+    if (std::find(sc.stiff_states.begin(), sc.stiff_states.end(), s.name) != sc.stiff_states.end())
+      for (int seed = 1; seed <= sc.stiff_seeds; ++seed)
+        for (const double v : {0.02, 0.1, 0.2, 0.4}) {
+          auto p = base_params(sc, seed);
+          p["N"] = sc.stiff_N;
+          p["tau_c"] = tau_c_stiff;
+          p["dt"] = v;
+          p["strain_equil"] = sc.stiff_equil;
+          p["strain_sample"] = sc.stiff_sample;
+          b.add(stiff, s, p);
+        }
+  }
+  b.plan.groups = {dt, dt_discrete, N, transient, sampling, skin, threads, adaptive, stiff};
+  // Longest first, so two workers finish together.
+  std::stable_sort(b.plan.jobs.begin(), b.plan.jobs.end(),
+                   [](const Job& a, const Job& c) { return a.estimated_cpu_s > c.estimated_cpu_s; });
+  return std::move(b.plan);
+}
+
+}  // namespace jamflow::study
