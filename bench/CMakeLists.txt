@@ -1,8 +1,9 @@
-# Benchmarks. bench_engine: particle-steps per second of the engine (the README's table).
+# Benchmarks (Google Benchmark). bench_engine: particle-steps per second of the engine.
 add_executable(bench_engine bench_engine.cpp)
-target_link_libraries(bench_engine PRIVATE jamflow_sim jamflow_options)
+target_link_libraries(bench_engine PRIVATE jamflow_sim jamflow_options benchmark::benchmark)
+
+# Run time against error (issue 7, bench/study): finite-Δt restitution and the study driver.
+add_executable(restitution_vs_dt study/restitution_vs_dt.cpp)
+target_link_libraries(restitution_vs_dt PRIVATE jamflow_sim jamflow_options)
 add_executable(study study/study_driver.cpp study/study_plan.cpp study/study_analysis.cpp)
 target_link_libraries(study PRIVATE jamflow_sim jamflow_options Threads::Threads)
-# bench_status: `jamflow status` on a synthetic workspace of 100 000 runs (campaign/).
-add_executable(bench_status bench_status.cpp)
-target_link_libraries(bench_status PRIVATE jamflow_campaign jamflow_hdf5 jamflow_options benchmark::benchmark)
