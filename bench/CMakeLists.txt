@@ -7,3 +7,6 @@ add_executable(restitution_vs_dt study/restitution_vs_dt.cpp)
 target_link_libraries(restitution_vs_dt PRIVATE jamflow_sim jamflow_options)
 add_executable(study study/study_driver.cpp study/study_plan.cpp study/study_analysis.cpp)
 target_link_libraries(study PRIVATE jamflow_sim jamflow_options Threads::Threads)
+# bench_status: `jamflow status` on a synthetic workspace of 100 000 runs (campaign/).
+add_executable(bench_status bench_status.cpp)
+target_link_libraries(bench_status PRIVATE jamflow_campaign jamflow_hdf5 jamflow_options benchmark::benchmark)
