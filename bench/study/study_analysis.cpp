@@ -24,7 +24,7 @@ struct Cell {
   double value = 0;
   std::vector<const RunRecord*> runs;
   std::map<std::string, CellStat> stat;
-  double cpu_s = 0, particle_steps = 0, strain_sampled = 0, worst_rel = 0;
+  double cpu_s = 0, wall_s = 0, particle_steps = 0, strain_sampled = 0, worst_rel = 0;
 };
 
 CellStat stat_of(const std::vector<const RunRecord*>& runs, const std::string& name) {
@@ -68,6 +68,7 @@ std::map<std::tuple<std::string, std::string, double>, Cell> make_cells(const Pl
     for (const auto& name : recorded_observables) c.stat[name] = stat_of(c.runs, name);
     for (const RunRecord* r : c.runs) {
       c.cpu_s += r->cpu_s / c.runs.size();
+      c.wall_s += r->wall_s / c.runs.size();
       c.particle_steps += r->particle_steps / c.runs.size();
       c.strain_sampled += r->strain_sampled / c.runs.size();
       c.worst_rel = std::max(c.worst_rel, r->worst_rel_error);
@@ -134,7 +135,8 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
     md << "\n#### " << g.name << " (knob " << g.knob << ", reference "
        << (g.reference_group.empty() ? g.name : g.reference_group) << " = " << g.reference_value << ")\n\n"
        << "| state | " << g.knob << " | seeds | P* bias % | η* bias % | T* bias % | P* err/run % | η* err/run % | "
-          "T* err/run % | P* vs truth % | CPU s/run | particle-steps/run |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+          "T* err/run % | P* vs truth % | CPU s/run | wall s/run | particle-steps/run |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& [k, c] : cells) {
       if (c.group != g.name) continue;
       const Cell* ref = reference_of(g, c.state);
@@ -169,7 +171,8 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
         row += buf;
       }
       const Bias t = truth_bias(c, "P_star");
-      std::snprintf(buf, sizeof buf, " %+.2f ± %.2f | %.3g | %.3g |", pct(t.rel), pct(t.rel_err), c.cpu_s, c.particle_steps);
+      std::snprintf(buf, sizeof buf, " %+.2f ± %.2f | %.3g | %.3g | %.3g |", pct(t.rel), pct(t.rel_err), c.cpu_s,
+                    c.wall_s, c.particle_steps);
       row += buf;
       (void)ref;
       md << row << '\n';
@@ -208,6 +211,29 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
       std::snprintf(buf, sizeof buf, " %d | 1 ± %.2f |", dof_row, std::sqrt(2.0 / dof_row));
       md << line << buf << '\n';
     }
+  }
+  // The blocking error needs a sampled strain much longer than the correlation strain: χ²
+  // against the sampled strain shows from where on the bar can be trusted.
+  md << "\n#### error-bar validation against the sampled strain (group sampling, all states pooled)\n\n"
+        "| strain_sample | P* χ²/dof | η* χ²/dof | T* χ²/dof | dof |\n|---|---|---|---|---|\n";
+  std::set<double> sample_values;
+  for (const auto& [k, c] : cells)
+    if (c.group == "sampling") sample_values.insert(c.value);
+  for (const double v : sample_values) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "| %g |", v);
+    std::string line = buf;
+    int dof = 0;
+    for (const auto& obs : study_observables) {
+      double chi2 = 0;
+      dof = 0;
+      for (const auto& [k, c] : cells)
+        if (c.group == "sampling" && c.value == v && c.stat.at(obs).n > 1)
+          chi2 += c.stat.at(obs).chi2, dof += c.stat.at(obs).n - 1;
+      std::snprintf(buf, sizeof buf, " %.2f |", dof ? chi2 / dof : NAN);
+      line += buf;
+    }
+    md << line << ' ' << dof << " |\n";
   }
   pareto.close();
   void write_pareto_front(const std::filesystem::path&);
