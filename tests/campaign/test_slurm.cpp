@@ -1,7 +1,8 @@
 // The SLURM executor end to end on a real single-node cluster that the test starts itself
 // (scripts/slurm-single-node.sh: munged + slurmctld + slurmd, no accounting): an array of four
 // runs, one task cancelled while running, then resumed from its checkpoint by a second
-// `jamflow run --executor slurm`. Skipped, with the reason printed, where SLURM cannot start.
+// `jamflow run --executor slurm`; and six short runs bundled three per array task, with the
+// results of a local execution. Skipped, with the reason printed, where SLURM cannot start.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -126,4 +127,48 @@ TEST(Slurm, ArrayOfFourRunsOneCancelledAndResumed) {
   EXPECT_EQ(attempts[1]["outcome"], "done");
   const auto final_status = nlohmann::json::parse(run_command(jamflow_command("status --json --workspace " + ws.string())).out);
   EXPECT_EQ(final_status["counts"]["done"], 4);
+}
+
+TEST(Slurm, BundlesThreeShortRunsPerArrayTask) {
+  if (!g_skip_reason.empty()) GTEST_SKIP() << g_skip_reason;
+  ScratchDir d;
+  write_text(d / "c.json", R"({"name": "bundled", "description": "six short runs, three per array task",
+    "base": {"N": 32, "strain_equil": 0.2, "strain_sample": 0.5, "tau_c": 0.01},
+    "sweep": {"product": [{"phi": [0.80, 0.81, 0.82]}, {"e": [0.9, 0.5]}]},
+    "run": {"slurm": {"bundle": 3, "array_throttle": 2, "partition": "ci"}}})");
+  const fs::path ws = d / "ws", local = d / "local";
+  auto r = run_command(jamflow_command("run " + (d / "c.json").string() + " --workspace " + ws.string() +
+                                       " --executor slurm --slurm-opt=--time=10"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto jobs = read_json(ws / "slurm/jobs.json")["jobs"];
+  ASSERT_EQ(jobs.size(), 1u);
+  const std::string job = jobs[0]["job_id"];
+  const fs::path dir = jobs[0]["dir"].get<std::string>();
+  EXPECT_NE(read_text(dir / "job.sbatch").find("#SBATCH --array=0-1%2"), std::string::npos) << read_text(dir / "job.sbatch");
+  ASSERT_EQ(jobs[0]["tasks"].size(), 2u) << jobs.dump();
+  for (const auto& t : jobs[0]["tasks"]) EXPECT_EQ(t.size(), 3u) << jobs.dump();
+  // Exactly two array tasks ran: one output file each, and the scheduler knows no third.
+  EXPECT_TRUE(fs::exists(dir / ("task-" + job + "_0.out")));
+  EXPECT_TRUE(fs::exists(dir / ("task-" + job + "_1.out")));
+  EXPECT_FALSE(fs::exists(dir / ("task-" + job + "_2.out")));
+  EXPECT_EQ(squeue_state(job + "_0"), "COMPLETED");
+  EXPECT_EQ(squeue_state(job + "_1"), "COMPLETED");
+
+  const auto status = nlohmann::json::parse(run_command(jamflow_command("status --json --workspace " + ws.string())).out);
+  EXPECT_EQ(status["total"], 6);
+  EXPECT_EQ(status["counts"]["done"], 6);
+
+  // The same campaign executed locally gives the same runs with the same physics, bit for bit.
+  r = run_command(jamflow_command("run " + (d / "c.json").string() + " --workspace " + local.string() + " --jobs 2"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::size_t compared = 0;
+  for (const auto& e : fs::directory_iterator(local / "runs")) {
+    const std::string id = e.path().filename().string();
+    ASSERT_TRUE(fs::exists(ws / "runs" / id / "summary.json")) << "run " << id << " is not done on SLURM";
+    EXPECT_EQ(physics_of(read_json(ws / "runs" / id / "summary.json")), physics_of(read_json(e.path() / "summary.json")))
+        << "run " << id;
+    EXPECT_EQ(read_json(ws / "runs" / id / "attempts.json").size(), 1u) << "run " << id << " ran more than once";
+    ++compared;
+  }
+  EXPECT_EQ(compared, 6u);
 }
