@@ -11,7 +11,9 @@
 //
 //   /usr/bin/time build-campaign/jamflow status --workspace /tmp/jamflow-bench-status-100000 >/dev/null
 //
-// Google Benchmark reports wall ("Time") and process CPU ("CPU") per call.
+// Google Benchmark reports wall ("Time") and process CPU ("CPU") per call. BM_StatusText is
+// `jamflow status` with a fresh index; BM_StatusTextFullScan the same when the index must be
+// checked run by run (after a registration, or with a stale header); BM_StatusJson `--json`.
 
 #include <benchmark/benchmark.h>
 #include <hdf5.h>
@@ -25,6 +27,7 @@
 #include <nlohmann/json.hpp>
 
 #include "campaign/campaign.hpp"
+#include "campaign/index_changes.hpp"
 #include "campaign/sha256.hpp"
 #include "sim/engine.hpp"
 
@@ -104,6 +107,20 @@ void BM_StatusText(benchmark::State& state) {
   state.counters["bytes"] = static_cast<double>(bytes);
 }
 
+/// `status` when the index cannot vouch for itself (a "workspace" change marker, as after a
+/// registration): one stat per run, as every call did before the index had a header.
+void BM_StatusTextFullScan(benchmark::State& state) {
+  const fs::path& ws = workspace();
+  for (auto _ : state) {
+    state.PauseTiming();
+    campaign::mark_changed(ws, campaign::whole_workspace);
+    state.ResumeTiming();
+    const std::string text = campaign::status_report(ws);
+    benchmark::DoNotOptimize(text.data());
+  }
+  state.counters["runs"] = run_count();
+}
+
 /// `jamflow status --json`: the same through the JSON document.
 void BM_StatusJson(benchmark::State& state) {
   const fs::path& ws = workspace();
@@ -117,6 +134,7 @@ void BM_StatusJson(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_StatusText)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->MinTime(2);
+BENCHMARK(BM_StatusTextFullScan)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->MinTime(2);
 BENCHMARK(BM_StatusJson)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->MinTime(2);
 
 BENCHMARK_MAIN();

@@ -2,6 +2,7 @@ add_library(jamflow_campaign
   atomic_file.cpp
   campaign_loader.cpp
   execute.cpp
+  index_changes.cpp
   index_line.cpp
   local_executor.cpp
   plan.cpp

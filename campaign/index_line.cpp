@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cstdlib>
+#include <iterator>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -42,6 +44,18 @@ struct Cursor {
     }
     return expect('"');
   }
+  /// The raw content of a string (escapes left in; `escaped` set when there are any).
+  bool view(std::string_view& out, bool& escaped) {
+    if (!expect('"')) return false;
+    const std::size_t start = i;
+    while (i < s.size() && s[i] != '"') {
+      if (s[i] == '\\') escaped = true, ++i;
+      ++i;
+    }
+    if (i >= s.size()) return false;
+    out = s.substr(start, i - start);
+    return expect('"');
+  }
   bool integer(std::int64_t& v) {
     const auto r = std::from_chars(s.data() + i, s.data() + s.size(), v);
     if (r.ec != std::errc()) return false;
@@ -53,8 +67,14 @@ struct Cursor {
     if (s.substr(i, 5) == "false") return i += 5, b = false, true;
     return false;
   }
-  /// The raw text of a balanced [...] (no brackets inside strings in what we write).
   bool raw_array(std::string& out) {
+    std::string_view v;
+    if (!raw_array(v)) return false;
+    out.assign(v);
+    return true;
+  }
+  /// The raw text of a balanced [...] (no brackets inside strings in what we write).
+  bool raw_array(std::string_view& out) {
     const std::size_t start = i;
     if (!expect('[')) return false;
     bool in_string = false;
@@ -66,7 +86,7 @@ struct Cursor {
         in_string = true;
       } else if (s[i] == ']') {
         ++i;
-        out.assign(s.substr(start, i - start));
+        out = s.substr(start, i - start);
         return true;
       }
     }
@@ -74,10 +94,13 @@ struct Cursor {
   }
 };
 
-RunState state_named(const std::string& s, bool& ok) {
-  for (auto st : {RunState::planned, RunState::running, RunState::done, RunState::failed, RunState::corrupt,
-                  RunState::stale})
-    if (to_string(st) == s) return st;
+RunState state_named(std::string_view s, bool& ok) {
+  // Compared as views: to_string() would build six strings per line.
+  static constexpr std::pair<std::string_view, RunState> names[] = {
+      {"done", RunState::done},       {"planned", RunState::planned}, {"running", RunState::running},
+      {"failed", RunState::failed},   {"corrupt", RunState::corrupt}, {"stale", RunState::stale}};
+  for (const auto& [name, st] : names)
+    if (name == s) return st;
   ok = false;
   return RunState::corrupt;
 }
@@ -107,28 +130,79 @@ std::optional<IndexEntry> parse_index_line(std::string_view line) {
   return e;
 }
 
+std::optional<IndexLineView> parse_index_view(std::string_view line) {
+  Cursor c{line};
+  IndexLineView v;
+  std::string_view state, engine;
+  std::int64_t stamp = 0;
+  bool escaped_engine = false;
+  bool ok = c.expect('[') && c.view(v.id, v.escaped) && c.expect(',') && c.view(v.campaign, v.escaped) &&
+            c.expect(',') && c.view(state, v.escaped) && c.expect(',') && c.view(v.reason, v.escaped) &&
+            c.expect(',') && c.view(engine, escaped_engine) && c.expect(',') && c.boolean(v.has_checkpoint) &&
+            c.expect(',') && c.expect('[');
+  for (int k = 0; ok && k < 4; ++k) ok = (k == 0 || c.expect(',')) && c.integer(stamp);
+  ok = ok && c.expect(']') && c.expect(',') && c.raw_array(v.label) && c.expect(']') && c.i == line.size();
+  if (!ok || v.id.empty()) return std::nullopt;
+  v.state = state_named(state, ok);
+  if (!ok) return std::nullopt;
+  return v;
+}
+
+std::string index_header_line(const IndexHeader& h) {
+  return nlohmann::json{{"jamflow_index", 2},
+                        {"engine", h.engine},
+                        {"runs_mtime_ns", h.runs_mtime_ns},
+                        {"campaigns_mtime_ns", h.campaigns_mtime_ns}}
+      .dump();
+}
+
+std::optional<IndexHeader> parse_index_header(std::string_view line) {
+  // One line per index: the general parser is fine here.
+  const auto j = nlohmann::json::parse(line, nullptr, false);
+  if (!j.is_object() || j.value("jamflow_index", 0) != 2) return std::nullopt;
+  try {
+    return IndexHeader{j.at("engine").get<std::string>(), j.at("runs_mtime_ns").get<std::int64_t>(),
+                       j.at("campaigns_mtime_ns").get<std::int64_t>()};
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
+}
+
 std::array<std::string, 6> label_cells(const std::string& label) {
   std::array<std::string, 6> cells;
-  cells.fill("-");
+  label_cells(label, cells);
+  return cells;
+}
+
+void label_cells(std::string_view label, std::array<std::string, 6>& cells) {
+  // clear + push_back, not assign("-"): GCC 12 reports a false -Wrestrict on the latter.
+  for (auto& c : cells) c.clear(), c.push_back('-');
   std::size_t k = 0, i = 1;
   while (i < label.size() && k < cells.size()) {
     std::size_t end = i;
     if (label[i] == '"') {
       end = label.find('"', i + 1);
-      if (end == std::string::npos) break;
-      cells[k] = label.substr(i + 1, end - i - 1);
+      if (end == std::string_view::npos) break;
+      cells[k].assign(label.substr(i + 1, end - i - 1));
       end = label.find_first_of(",]", end);
     } else {
       end = label.find_first_of(",]", i);
-      if (end == std::string::npos) break;
-      const std::string tok = label.substr(i, end - i);
-      if (tok != "null")  // null stays "-"
-        cells[k] = tok.find_first_of(".eE") != std::string::npos ? fmt::format("{:.6g}", std::strtod(tok.c_str(), nullptr)) : tok;
+      if (end == std::string_view::npos) break;
+      const std::string_view tok = label.substr(i, end - i);
+      if (tok != "null") {  // null stays "-"
+        double v = 0;
+        if (tok.find_first_of(".eE") != std::string_view::npos &&
+            std::from_chars(tok.data(), tok.data() + tok.size(), v).ec == std::errc()) {
+          cells[k].clear();
+          fmt::format_to(std::back_inserter(cells[k]), "{:.6g}", v);
+        } else {
+          cells[k].assign(tok);
+        }
+      }
     }
     ++k;
     i = end + 1;
   }
-  return cells;
 }
 
 }  // namespace jamflow::campaign

@@ -1,7 +1,8 @@
-// `jamflow status`: counts by state and one row per run, from the index (refreshed by a scan
-// of the run directories' stamps) and at most one scheduler poll. The text form is built
-// straight from the scan, without an intermediate JSON document: on 100 000 runs that
-// document alone costs more than the 1 s budget.
+// `jamflow status`: counts by state and one row per run, from the index (snapshot_workspace:
+// while the index is fresh, no stat of a finished run) and at most one scheduler poll. The
+// text form is built straight from the snapshot's views, without an intermediate JSON
+// document or a string per cell: on 100 000 runs that document alone costs more than the 1 s
+// budget.
 #include <map>
 
 #include <fmt/format.h>
@@ -19,7 +20,7 @@ const std::vector<RunState> all_states = {RunState::planned, RunState::running, 
                                           RunState::failed,  RunState::corrupt, RunState::stale};
 
 struct Status {
-  std::vector<IndexEntry> entries;
+  WorkspaceSnapshot snap;
   std::map<std::string, std::string> scheduler;  ///< run id -> "12_3 PENDING"
   std::vector<std::string> jobs;
   bool squeue_ok = false;
@@ -29,7 +30,7 @@ struct Status {
 
 Status gather(const std::filesystem::path& ws) {
   Status s;
-  s.entries = scan_workspace(ws, true, /*quick=*/true);
+  s.snap = snapshot_workspace(ws);
   const auto submitted = read_submitted_jobs(ws);
   for (const auto& j : submitted) s.jobs.push_back(j.job_id);
   if (!s.jobs.empty()) {
@@ -37,10 +38,10 @@ Status gather(const std::filesystem::path& ws) {
     s.squeue_ok = states.has_value();
     if (states) s.scheduler = run_scheduler_states(submitted, *states);
   }
-  for (const auto& e : s.entries) {
+  for (const auto& e : s.snap.runs) {
     ++s.counts[e.state];
-    if (e.state == RunState::planned)
-      if (auto it = s.scheduler.find(e.id); it != s.scheduler.end() && it->second.find("PENDING") != std::string::npos)
+    if (e.state == RunState::planned && !s.scheduler.empty())
+      if (auto it = s.scheduler.find(std::string(e.id)); it != s.scheduler.end() && it->second.find("PENDING") != std::string::npos)
         ++s.queued;
   }
   return s;
@@ -54,11 +55,11 @@ std::string short_number(const nlohmann::json& v) {
 }
 
 struct Row {
-  const std::string& id;
-  const std::string& campaign;
-  std::string state;
-  std::array<std::string, 6> cells;  ///< N, phi, e, tau_c, dispersity, seed
-  std::string note;
+  std::string_view id;
+  std::string_view campaign;
+  std::string_view state;
+  const std::array<std::string, 6>& cells;  ///< N, phi, e, tau_c, dispersity, seed
+  std::string_view note;
 };
 
 void append_header(std::string& out, const std::string& ws, std::size_t total,
@@ -80,8 +81,8 @@ void append_row(std::string& out, const Row& r) {
 
 const char* table_header = "\n{:<16}  {:<24}  {:<8}  {:>6}  {:>8}  {:>6}  {:>10}  {:>4}  {}\n";
 
-std::string note_of(const std::string& state, const std::string& reason, bool checkpoint, const std::string* slurm) {
-  std::string note = reason;
+std::string note_of(std::string_view state, std::string_view reason, bool checkpoint, const std::string* slurm) {
+  std::string note(reason);
   if (state == "planned" && checkpoint) note = "resumes from checkpoint";
   if (slurm) note += (note.empty() ? "slurm " : "; slurm ") + *slurm;
   return note;
@@ -94,13 +95,13 @@ nlohmann::json status_json(const std::filesystem::path& ws) {
   nlohmann::json counts = nlohmann::json::object();
   for (auto st : all_states) counts[to_string(st)] = s.counts.count(st) ? s.counts.at(st) : 0;
   nlohmann::json runs = nlohmann::json::array();
-  for (const auto& e : s.entries) {
+  for (const auto& e : s.snap.runs) {
     nlohmann::json row = {{"id", e.id},         {"campaign", e.campaign},         {"state", to_string(e.state)},
-                          {"reason", e.reason}, {"checkpoint", e.has_checkpoint}, {"params", label_object(e)}};
-    if (auto it = s.scheduler.find(e.id); it != s.scheduler.end()) row["slurm"] = it->second;
+                          {"reason", e.reason}, {"checkpoint", e.has_checkpoint}, {"params", label_object(e.label)}};
+    if (auto it = s.scheduler.find(std::string(e.id)); it != s.scheduler.end()) row["slurm"] = it->second;
     runs.push_back(std::move(row));
   }
-  nlohmann::json out = {{"workspace", ws.string()}, {"total", s.entries.size()}, {"counts", counts}, {"runs", runs}};
+  nlohmann::json out = {{"workspace", ws.string()}, {"total", s.snap.runs.size()}, {"counts", counts}, {"runs", runs}};
   if (!s.jobs.empty()) out["slurm"] = {{"jobs", s.jobs}, {"squeue", s.squeue_ok ? "ok" : "unavailable"}, {"queued", s.queued}};
   return out;
 }
@@ -122,12 +123,13 @@ std::string status_text(const nlohmann::json& st) {
   out += fmt::format(fmt::runtime(table_header), "id", "campaign", "state", "N", "phi", "e", "tau_c", "seed", "note");
   for (const auto& r : st["runs"]) {
     const std::string slurm = r.contains("slurm") ? r["slurm"].get<std::string>() : std::string();
-    const std::string id = r["id"], campaign = r["campaign"];
+    const std::string id = r["id"], campaign = r["campaign"], state = r["state"];
     std::array<std::string, 6> cells;
     for (std::size_t i = 0; i < cells.size(); ++i)
       cells[i] = r["params"].contains(label_keys[i]) ? short_number(r["params"][label_keys[i]]) : std::string("-");
-    append_row(out, {id, campaign, r["state"].get<std::string>(), cells,
-                     note_of(r["state"], r["reason"], r["checkpoint"].get<bool>(), r.contains("slurm") ? &slurm : nullptr)});
+    const std::string note = note_of(state, r["reason"].get<std::string>(), r["checkpoint"].get<bool>(),
+                                     r.contains("slurm") ? &slurm : nullptr);
+    append_row(out, {id, campaign, state, cells, note});
   }
   return out;
 }
@@ -137,15 +139,20 @@ std::string status_report(const std::filesystem::path& ws) {
   std::vector<std::pair<std::string, std::size_t>> counts;
   for (auto st : all_states) counts.emplace_back(to_string(st), s.counts.count(st) ? s.counts.at(st) : 0);
   std::string out;
-  out.reserve(s.entries.size() * 110 + 512);
-  append_header(out, ws.string(), s.entries.size(), counts, s.jobs, s.queued, s.squeue_ok);
-  if (s.entries.empty()) return out;
+  out.reserve(s.snap.runs.size() * 110 + 512);
+  append_header(out, ws.string(), s.snap.runs.size(), counts, s.jobs, s.queued, s.squeue_ok);
+  if (s.snap.runs.empty()) return out;
   out += fmt::format(fmt::runtime(table_header), "id", "campaign", "state", "N", "phi", "e", "tau_c", "seed", "note");
-  for (const auto& e : s.entries) {
-    const auto it = s.scheduler.find(e.id);
-    const std::string state = to_string(e.state);
-    append_row(out, {e.id, e.campaign, state, label_cells(e.label),
-                     note_of(state, e.reason, e.has_checkpoint, it == s.scheduler.end() ? nullptr : &it->second)});
+  std::array<std::string, 6> cells;  // reused: no allocation per row once they have grown
+  std::array<std::string, 6> state_names;
+  for (auto st : all_states) state_names[static_cast<std::size_t>(st)] = to_string(st);
+  for (const auto& e : s.snap.runs) {
+    const auto it = s.scheduler.empty() ? s.scheduler.end() : s.scheduler.find(std::string(e.id));
+    const std::string& state = state_names[static_cast<std::size_t>(e.state)];
+    label_cells(e.label, cells);
+    const bool plain = e.reason.empty() && !(e.state == RunState::planned && e.has_checkpoint) && it == s.scheduler.end();
+    const std::string note = plain ? std::string() : note_of(state, e.reason, e.has_checkpoint, it == s.scheduler.end() ? nullptr : &it->second);
+    append_row(out, {e.id, e.campaign, state, cells, note});
   }
   return out;
 }

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "campaign/atomic_file.hpp"
+#include "campaign/index_changes.hpp"
 #include "campaign/campaign.hpp"
 #include "campaign/run_lock.hpp"
 #include "campaign/run_state.hpp"
@@ -94,15 +95,18 @@ Outcome run_one(const fs::path& ws, const std::string& id, const WorkerOptions& 
     case RunState::stale:
       if (!o.rerun_stale) return Outcome::skipped;
       remove_files(dir, {layout::summary, layout::result, layout::failure, layout::checkpoint, layout::checkpoint_prev});
+      mark_changed(ws, id);  // the index says stale: not any more
       break;
     case RunState::corrupt:
       if (!o.retry_failed || insp.params.is_null()) return insp.params.is_null() ? Outcome::failed : Outcome::skipped;
       set_aside(dir);
+      mark_changed(ws, id);
       break;
     case RunState::failed:
       if (!o.retry_failed) return Outcome::skipped;
       // A failure is deterministic given the checkpoint: a retry starts from scratch.
       remove_files(dir, {layout::failure, layout::checkpoint, layout::checkpoint_prev});
+      mark_changed(ws, id);
       break;
     case RunState::planned:
     case RunState::running: break;
@@ -216,6 +220,9 @@ int run_worker(const WorkerOptions& o) {
       fmt::print(stderr, "jamflow worker: run {}: {}\n", id, e.what());
       r = Outcome::failed;
     }
+    // After the run's files changed (done, failed, checkpointed), so that `status` looks at it
+    // again even where its fresh index says final (index_changes.hpp).
+    if (r != Outcome::skipped && r != Outcome::busy) mark_changed(o.workspace, id);
     if (r == Outcome::interrupted) break;
     if (r == Outcome::failed || r == Outcome::blocked) code = 1;
     if (r == Outcome::busy && code == 0) code = 75;

@@ -2,11 +2,15 @@
 // The workspace index (WORKSPACE/index.jsonl): one line per run with its last known state and
 // the stamps of its final files. It is a cache: scan_workspace() trusts a line only while the
 // run's files still carry the same stamps, re-inspects the run otherwise, and rewrites the
-// index when something changed. Deleting index.jsonl is always safe.
+// index when something changed. snapshot_workspace() (what `status` reads) goes further: while
+// the index is fresh (index_line.hpp's header, index_changes.hpp's markers) it trusts every
+// final line without a stat. Deleting index.jsonl is always safe.
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -33,7 +37,7 @@ struct CampaignEntry {
 };
 
 /// The label as an object {"N": ..., "phi": ...} (keys of unknown values left out).
-nlohmann::json label_object(const IndexEntry& e);
+nlohmann::json label_object(std::string_view label);
 
 /// Campaigns recorded in WORKSPACE/campaigns/, in registration order.
 std::vector<CampaignEntry> read_campaign_entries(const std::filesystem::path& ws);
@@ -44,5 +48,25 @@ std::vector<CampaignEntry> read_campaign_entries(const std::filesystem::path& ws
 /// stat of result.h5 (one stat per run instead of two: what keeps `status` fast on 100 000
 /// runs); `run`, `table` and the reader always check both.
 std::vector<IndexEntry> scan_workspace(const std::filesystem::path& ws, bool write_index, bool quick = false);
+
+/// One run as `status` shows it; the views point into the WorkspaceSnapshot that holds it.
+struct RunView {
+  std::string_view id, campaign, reason, label;
+  RunState state = RunState::planned;
+  bool has_checkpoint = false;
+};
+
+/// Every run's state in index order, for `status`. When the index is fresh (same engine, same
+/// runs/ and campaigns/ stamps as when written, no "workspace" change marker), only the runs
+/// it cannot vouch for are looked at: those not final (lock, checkpoint, stamps), corrupt ones,
+/// and those a change marker names. Otherwise it is scan_workspace(ws, true, true). The index
+/// is rewritten when something it caches changed.
+struct WorkspaceSnapshot {
+  std::vector<RunView> runs;
+  bool from_index = false;       ///< the fresh-index path was taken
+  std::size_t runs_checked = 0;  ///< runs whose files were stat'ed or read: the counted work
+  std::shared_ptr<const void> storage;  ///< owns what the views point into
+};
+WorkspaceSnapshot snapshot_workspace(const std::filesystem::path& ws);
 
 }  // namespace jamflow::campaign

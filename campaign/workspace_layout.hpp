@@ -11,6 +11,8 @@ namespace fs = std::filesystem;
 
 inline fs::path index_file(const fs::path& ws) { return ws / "index.jsonl"; }
 inline fs::path index_lock(const fs::path& ws) { return ws / "index.lock"; }
+/// Change markers not yet in the index (index_changes.hpp).
+inline fs::path index_changes_dir(const fs::path& ws) { return ws / "index.changes"; }
 inline fs::path campaigns_dir(const fs::path& ws) { return ws / "campaigns"; }
 inline fs::path campaign_file(const fs::path& ws, const std::string& name) { return campaigns_dir(ws) / (name + ".json"); }
 inline fs::path runs_dir(const fs::path& ws) { return ws / "runs"; }

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "campaign/atomic_file.hpp"
+#include "campaign/index_changes.hpp"
 #include "campaign/problems.hpp"
 #include "campaign/workspace_layout.hpp"
 
@@ -18,6 +19,7 @@ void register_campaigns(const std::vector<Campaign>& campaigns, const fs::path& 
   const double now =
       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   std::vector<Problem> problems;
+  bool wrote = false;
   for (const auto& c : campaigns) {
     for (const auto& r : c.runs) {
       const fs::path dir = layout::run_dir(ws, r.id);
@@ -32,6 +34,7 @@ void register_campaigns(const std::vector<Campaign>& campaigns, const fs::path& 
       }
       fs::create_directories(dir);
       write_file_atomic(params, r.params.dump(2) + "\n");
+      wrote = true;
     }
     nlohmann::json record = {{"name", c.name},
                              {"description", c.description},
@@ -48,7 +51,10 @@ void register_campaigns(const std::vector<Campaign>& campaigns, const fs::path& 
       if (!old.is_discarded() && old == record) continue;
     }
     write_file_atomic(file, record.dump(2) + "\n");
+    wrote = true;
   }
+  // New runs or campaigns: the index's order and campaign column are out of date.
+  if (wrote) mark_changed(ws, whole_workspace);
   if (!problems.empty()) throw InputError(std::move(problems));
 }
 

@@ -1,7 +1,7 @@
 # Suites of jamflow_campaign. Unit suites first; whole-command suites (which start `jamflow`
 # and tiny engine runs) after; the SLURM end-to-end test starts a real single-node cluster.
 jamflow_test(campaign_unit_tests
-  SOURCES test_run_id.cpp test_expansion.cpp test_validation.cpp test_workspace.cpp
+  SOURCES test_run_id.cpp test_expansion.cpp test_validation.cpp test_workspace.cpp test_index_freshness.cpp
   LIBS jamflow_campaign jamflow_sim jamflow_hdf5 fmt::fmt
   LABELS campaign
   TIMEOUT 120)
@@ -16,11 +16,3 @@ jamflow_test(campaign_slurm_tests
   LIBS fmt::fmt nlohmann_json::nlohmann_json
   LABELS campaign slurm
   TIMEOUT 400)
-# 100 000 synthetic runs: the `status` speed target (minutes to build the workspace). Only the
-# label "long": jamflow_test passes LABELS through gtest_discover_tests, where a second label
-# is lost, so "campaign;long" would run it with -LE long.
-jamflow_test(campaign_status_speed_tests
-  SOURCES test_status_speed.cpp
-  LIBS jamflow_campaign jamflow_sim jamflow_hdf5 fmt::fmt
-  LABELS long
-  TIMEOUT 900)

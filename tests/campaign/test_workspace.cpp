@@ -112,7 +112,8 @@ TEST(Workspace, IndexIsACacheThatAScanRebuilds) {
   make_done(layout::run_dir(ws, cs[0].runs[0].id), {{"status", "done"}});
   const auto first = scan_workspace(ws, true);
   ASSERT_TRUE(fs::exists(ws / "index.jsonl"));
-  EXPECT_EQ(std::count(std::istreambuf_iterator<char>(*std::make_unique<std::ifstream>(ws / "index.jsonl")), {}, '\n'), 4);
+  // The header line, then one line per run.
+  EXPECT_EQ(std::count(std::istreambuf_iterator<char>(*std::make_unique<std::ifstream>(ws / "index.jsonl")), {}, '\n'), 5);
   fs::remove(ws / "index.jsonl");
   const auto rebuilt = scan_workspace(ws, true);
   ASSERT_EQ(rebuilt.size(), first.size());
