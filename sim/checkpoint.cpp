@@ -51,7 +51,7 @@ void fill(hid_t f, const nlohmann::json& parameters, const Checkpoint& c) {
     h5::Handle g = h5::create_group(f, "list");
     h5::write(g.id(), "i", s.list.i);
     h5::write(g.id(), "j", s.list.j);
-    h5::write(g.id(), "in_contact", s.list.in_contact);
+    h5::write(g.id(), "in_contact", s.list.contact_flags());
     h5::write(g.id(), "image", s.list.image);
     h5::attr(g.id(), "skin", s.list.skin);
     h5::attr(g.id(), "sigma_max", s.list.sigma_max);
@@ -126,6 +126,7 @@ Checkpoint read(const std::filesystem::path& path, const nlohmann::json& paramet
     s.list.i = h5::read_ints(g.id(), "i");
     s.list.j = h5::read_ints(g.id(), "j");
     s.list.in_contact = h5::read_bytes(g.id(), "in_contact");
+    s.list.contact_stamp = 1;  // the file holds 0/1 flags
     s.list.image = h5::read_bytes(g.id(), "image");
     if (s.list.image.size() != s.list.i.size() || s.list.in_contact.size() != s.list.i.size())
       throw std::runtime_error("checkpoint: inconsistent neighbour list");

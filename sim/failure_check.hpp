@@ -2,7 +2,9 @@
 // Failure detection: NaN/Inf in the state, an overlap beyond 0.3 σ_ij, or a temperature
 // runaway end a run with a diagnostic instead of a silent garbage number.
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -26,8 +28,15 @@ struct Failure {
   }
 };
 
-/// The first particle with a non-finite position or velocity.
+/// The first particle with a non-finite position or velocity. A vectorisable pass first (a
+/// double is NaN or ±Inf exactly when its exponent bits are all ones: an integer OR-reduction,
+/// no branch per value); the search for the particle runs only when it finds one.
 inline std::optional<Failure> non_finite(const State& s, long long step) {
+  constexpr std::uint64_t exponent = 0x7ff0000000000000ull;
+  std::uint64_t bad = 0;
+  for (const std::vector<double>* v : {&s.x, &s.y, &s.vx, &s.vy})
+    for (int k = 0; k < s.N; ++k) bad |= static_cast<std::uint64_t>((std::bit_cast<std::uint64_t>((*v)[k]) & exponent) == exponent);
+  if (!bad) return std::nullopt;
   const std::pair<const char*, const std::vector<double>*> arrays[] = {
       {"x", &s.x}, {"y", &s.y}, {"vx", &s.vx}, {"vy", &s.vy}};
   for (const auto& [name, v] : arrays)

@@ -1,6 +1,7 @@
 #include "sim/integrator.hpp"
 
 #include <algorithm>
+#include <vector>
 
 #include "sim/lees_edwards_box.hpp"
 #include "sim/neighbour_list.hpp"
@@ -9,38 +10,60 @@ namespace jamflow::sim {
 namespace {
 
 /// Half kick and drift of particles [begin, end); returns the largest squared non-affine
-/// displacement since the build. Vectorised: __restrict plus an explicit simd max reduction.
-double kick_drift(State& s, double dt, int begin, int end) {
+/// displacement since the build. Also zeroes the forces just used (the pair loop adds into
+/// them: no separate memset pass) and writes the interleaved positions the pair loop reads.
+/// Vectorised: __restrict plus an explicit simd max reduction; an AVX clone where the CPU has
+/// it (no FMA: the same IEEE operations, so the same bits on every machine).
+[[gnu::target_clones("avx", "default")]] double kick_drift(State& s, double dt, int begin, int end) {
   const double h = 0.5 * dt, g = s.gamma_dot;
   double* __restrict x = s.x.data();
   double* __restrict y = s.y.data();
   double* __restrict vx = s.vx.data();
   double* __restrict vy = s.vy.data();
-  const double* __restrict fx = s.fx.data();
-  const double* __restrict fy = s.fy.data();
+  double* __restrict fx = s.fx.data();
+  double* __restrict fy = s.fy.data();
   double* __restrict ux = s.ux.data();
   double* __restrict uy = s.uy.data();
+  double* __restrict xy = s.xy.data();
   double drift2 = 0;
 #pragma omp simd reduction(max : drift2)
   for (int k = begin; k < end; ++k) {
     vx[k] += h * fx[k];
     vy[k] += h * fy[k];
+    fx[k] = 0;
+    fy[k] = 0;
     // Non-affine displacement: the peculiar velocity v − γ̇ y e_x integrated since the build.
     ux[k] += (vx[k] - g * y[k]) * dt;
     uy[k] += vy[k] * dt;
     x[k] += vx[k] * dt;
     y[k] += vy[k] * dt;
+    xy[2 * k] = x[k];
+    xy[2 * k + 1] = y[k];
     drift2 = std::max(drift2, ux[k] * ux[k] + uy[k] * uy[k]);
   }
   return drift2;
 }
 
-void kick(State& s, double dt, int begin, int end) {
+/// Second half kick of particles [begin, end), after adding the force buffers of chunks
+/// 1 … chunks−1 into fx, fy in chunk order (and zeroing them for the next step).
+[[gnu::target_clones("avx", "default")]] void reduce_kick(State& s, double dt, int chunks, int begin, int end) {
   const double h = 0.5 * dt;
+  const std::size_t n = static_cast<std::size_t>(s.N);
   double* __restrict vx = s.vx.data();
   double* __restrict vy = s.vy.data();
-  const double* __restrict fx = s.fx.data();
-  const double* __restrict fy = s.fy.data();
+  double* __restrict fx = s.fx.data();
+  double* __restrict fy = s.fy.data();
+  for (int c = 1; c < chunks; ++c) {
+    double* __restrict bx = s.thread_fx.data() + (c - 1) * n;
+    double* __restrict by = s.thread_fy.data() + (c - 1) * n;
+#pragma omp simd
+    for (int k = begin; k < end; ++k) {
+      fx[k] += bx[k];
+      fy[k] += by[k];
+      bx[k] = 0;
+      by[k] = 0;
+    }
+  }
 #pragma omp simd
   for (int k = begin; k < end; ++k) {
     vx[k] += h * fx[k];
@@ -48,31 +71,56 @@ void kick(State& s, double dt, int begin, int end) {
   }
 }
 
-}  // namespace
-
-PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track) {
-  const int n = s.N, threads = s.threads;
-  double drift2 = 0;
-  if (threads > 1) {
-    // The max is exact in any order: bit-identical whatever the thread count.
-#pragma omp parallel for reduction(max : drift2) num_threads(threads) schedule(static, 1)
-    for (int c = 0; c < threads; ++c) drift2 = std::max(drift2, kick_drift(s, dt, n * c / threads, n * (c + 1) / threads));
-  } else {
-    drift2 = kick_drift(s, dt, 0, n);
-  }
+/// Between drift and forces (one thread): the Lees–Edwards offset, the list criterion and,
+/// when it fires, the rebuild (which moves particles back into the box and re-sorts them);
+/// the contact stamp of a tracked evaluation.
+void advance_box(State& s, double dt, double drift2, bool track) {
   // No wrapping here: between builds the list's image codes carry the boundary crossings.
   s.offset = advance_offset(s.offset, s.gamma_dot, s.L, dt, &s.list.offset_wraps);
   s.list.strain_since_build += s.gamma_dot * dt;
   s.list.max_drift2 = std::max(s.list.max_drift2, drift2);
-  if (needs_rebuild(s.list)) build_neighbour_list(s);
-
-  const PairSums sums = compute_pair_forces(s, law, virial, track);
-  if (threads > 1) {
-#pragma omp parallel for num_threads(threads) schedule(static, 1)
-    for (int c = 0; c < threads; ++c) kick(s, dt, n * c / threads, n * (c + 1) / threads);
-  } else {
-    kick(s, dt, 0, n);
+  if (needs_rebuild(s.list)) {
+    build_neighbour_list(s);
+    pack_positions(s);
   }
+  if (track) s.list.begin_tracked_evaluation();
+}
+
+}  // namespace
+
+PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track) {
+  const int n = s.N, chunks = std::max(1, s.threads);
+  if (s.xy.size() != 2 * static_cast<std::size_t>(n)) s.xy.resize(2 * static_cast<std::size_t>(n));
+  if (chunks == 1) {
+    advance_box(s, dt, kick_drift(s, dt, 0, n), track);
+    const PairSums sums = pair_forces_chunk(s, law.zeta, virial, track, 0, 1, s.fx.data(), s.fy.data());
+    reduce_kick(s, dt, 1, 0, n);
+    return sums;
+  }
+  // One parallel region per step; chunk c of the particles and of the list is always chunk c
+  // (whatever thread runs it), and its forces go to buffer c, added in chunk order: the
+  // result is bit-identical for a given thread count. The drift maximum is exact in any order.
+  reserve_thread_buffers(s, chunks);
+  const std::size_t N = static_cast<std::size_t>(n);
+  std::vector<double> drift(chunks, 0.0);
+  std::vector<PairSums> part(chunks);
+#pragma omp parallel num_threads(chunks)
+  {
+#pragma omp for schedule(static, 1)
+    for (int c = 0; c < chunks; ++c) drift[c] = kick_drift(s, dt, n * c / chunks, n * (c + 1) / chunks);
+#pragma omp single
+    advance_box(s, dt, *std::max_element(drift.begin(), drift.end()), track);
+#pragma omp for schedule(static, 1)
+    for (int c = 0; c < chunks; ++c) {
+      double* bx = c == 0 ? s.fx.data() : s.thread_fx.data() + (c - 1) * N;
+      double* by = c == 0 ? s.fy.data() : s.thread_fy.data() + (c - 1) * N;
+      part[c] = pair_forces_chunk(s, law.zeta, virial, track, c, chunks, bx, by);
+    }
+#pragma omp for schedule(static, 1)
+    for (int c = 0; c < chunks; ++c) reduce_kick(s, dt, chunks, n * c / chunks, n * (c + 1) / chunks);
+  }
+  PairSums sums = part[0];
+  for (int c = 1; c < chunks; ++c) sums.add(part[c]);
   return sums;
 }
 

@@ -37,9 +37,11 @@ struct CellGrid {
 
 void set_pair_ranges(State& s) {
   NeighbourList& list = s.list;
-  list.sigma.resize(list.i.size());
-  for (std::size_t k = 0; k < list.i.size(); ++k)
-    list.sigma[k] = 0.5 * (s.diameter[list.i[k]] + s.diameter[list.j[k]]);
+  list.range2.resize(list.i.size());
+  for (std::size_t k = 0; k < list.i.size(); ++k) {
+    const double sigma = 0.5 * (s.diameter[list.i[k]] + s.diameter[list.j[k]]);  // as the pair loop computes it
+    list.range2[k] = sigma * sigma;
+  }
 }
 
 void build_neighbour_list(State& s) {
@@ -53,7 +55,7 @@ void build_neighbour_list(State& s) {
   // Contacts before the rebuild, by original particle number.
   std::vector<std::uint64_t> touching;
   for (std::size_t k = 0; k < list.i.size(); ++k)
-    if (list.in_contact[k]) touching.push_back(pair_key(s.id[list.i[k]], s.id[list.j[k]]));
+    if (list.touching(k)) touching.push_back(pair_key(s.id[list.i[k]], s.id[list.j[k]]));
   std::sort(touching.begin(), touching.end());
 
   // Back into the box: the image codes of the new list refer to these boxed positions.
@@ -82,13 +84,21 @@ void build_neighbour_list(State& s) {
   // Pairs seeing j itself first, then those across a boundary (their image shift is needed).
   std::vector<std::int32_t> bi, bj;
   std::vector<std::uint8_t> bcode;
-  list.i.clear();
+  bi.reserve(list.i.size() - list.interior + 64);
+  bj.reserve(list.i.size() - list.interior + 64);
+  bcode.reserve(list.i.size() - list.interior + 64);
+  list.i.clear();  // keeps the capacity: the list's size changes little between builds
   list.j.clear();
-  auto consider = [&](int a, int b) {
-    const PairVector r = nearest_image(s.x[a], s.y[a], s.x[b], s.y[b], L, inv_L, s.offset);
+  // b seen through the image s_y boxes up and s_x boxes right: the pair vector in the order of
+  // operations of nearest_image (so the same bits), and its image code.
+  auto consider = [&](int a, int b, double sy, double sx) {
+    double dy = s.y[a] - s.y[b];
+    dy -= sy * L;
+    double dx = s.x[a] - s.x[b] - sy * s.offset;
+    dx -= L * sx;
     const double cut = 0.5 * (s.diameter[a] + s.diameter[b]) + list.skin;
-    if (r.dx * r.dx + r.dy * r.dy < cut * cut) {
-      const std::uint8_t code = image_code(r);
+    if (dx * dx + dy * dy < cut * cut) {
+      const auto code = static_cast<std::uint8_t>(5 * (static_cast<int>(sy) + 1) + (static_cast<int>(sx) + 2));
       if (code == own_image) {
         list.i.push_back(a);
         list.j.push_back(b);
@@ -100,6 +110,9 @@ void build_neighbour_list(State& s) {
     }
   };
   if (use_cells) {
+    // Each cell of a's 3 × 3 stencil is visited once (nx, ny >= 3) and a pair within range of
+    // a cell-list neighbour is seen only through the image the visit implies (range <= L/3),
+    // so that image is the nearest one: no rounding per candidate.
     for (int a = 0; a < s.N; ++a) {
       const int cy = cell[a] / grid.nx;
       for (int drow = -1; drow <= 1; ++drow) {
@@ -113,15 +126,18 @@ void build_neighbour_list(State& s) {
         const int c1 = static_cast<int>(std::floor((xc + range) / grid.w));
         for (int c = c0; c <= c1; ++c) {
           const int col = ((c % grid.nx) + grid.nx) % grid.nx;
+          const double sx = static_cast<double>((c - col) / grid.nx);
           const int id = row * grid.nx + col;
-          for (int b = cell_start[id]; b < cell_start[id + 1]; ++b)
-            if (b > a) consider(a, b);
+          for (int b = std::max(cell_start[id], a + 1); b < cell_start[id + 1]; ++b) consider(a, b, shift, sx);
         }
       }
     }
   } else {
     for (int a = 0; a < s.N; ++a)
-      for (int b = a + 1; b < s.N; ++b) consider(a, b);
+      for (int b = a + 1; b < s.N; ++b) {
+        const PairVector r = nearest_image(s.x[a], s.y[a], s.x[b], s.y[b], L, inv_L, s.offset);
+        consider(a, b, r.shift, r.shift_x);
+      }
   }
   list.interior = list.i.size();
   list.i.insert(list.i.end(), bi.begin(), bi.end());
@@ -132,8 +148,8 @@ void build_neighbour_list(State& s) {
   list.in_contact.assign(list.i.size(), 0);
   if (!touching.empty())
     for (std::size_t k = 0; k < list.i.size(); ++k)
-      list.in_contact[k] = std::binary_search(touching.begin(), touching.end(),
-                                              pair_key(s.id[list.i[k]], s.id[list.j[k]]));
+      if (std::binary_search(touching.begin(), touching.end(), pair_key(s.id[list.i[k]], s.id[list.j[k]])))
+        list.in_contact[k] = list.contact_stamp;
   std::fill(s.ux.begin(), s.ux.end(), 0.0);
   std::fill(s.uy.begin(), s.uy.end(), 0.0);
   list.strain_since_build = 0;

@@ -19,7 +19,7 @@ namespace jamflow::sim {
 /// accumulators. Deterministic: a function of the state only.
 void build_neighbour_list(State& s);
 
-/// Fills list.sigma from the diameters (after a build or a checkpoint restore).
+/// Fills list.range2 (σ_ij²) from the diameters (after a build or a checkpoint restore).
 void set_pair_ranges(State& s);
 
 /// True when some pair outside the list could have come within contact range: with d the

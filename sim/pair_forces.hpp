@@ -17,11 +17,34 @@ struct PairSums {
   long long new_contacts = 0;
   double worst_overlap = 0;  ///< largest δ/σ_ij seen (failure detection)
   int worst_particle = -1;   ///< index (current order) of a particle of that pair
+
+  /// Adds the sums of a later chunk (fixed chunk order: bit-identical for a given count).
+  void add(const PairSums& p) {
+    virial_trace += p.virial_trace;
+    virial_xy += p.virial_xy;
+    contacts += p.contacts;
+    new_contacts += p.new_contacts;
+    if (p.worst_overlap > worst_overlap) worst_overlap = p.worst_overlap, worst_particle = p.worst_particle;
+  }
 };
 
 /// Sets s.fx, s.fy to the contact forces at the current positions and velocities.
 /// Virial: accumulate the virial and count contacts. Track: maintain list.in_contact and count
 /// contacts that began since the last call.
 PairSums compute_pair_forces(State& s, const SpringDashpot& law, bool virial, bool track);
+
+// The pieces the integrator's single parallel region is made of (internal to sim/).
+
+/// Copies x, y into the interleaved s.xy the pair loop reads (one 16-byte load per particle).
+void pack_positions(State& s);
+
+/// Adds the forces of chunk c of `chunks` of the list (each segment cut into equal parts) into
+/// fx, fy, which the caller has zeroed. Reads s.xy (current), s.vx, s.vy. When tracking, the
+/// caller has called s.list.begin_tracked_evaluation() once for this evaluation.
+PairSums pair_forces_chunk(State& s, double zeta, bool virial, bool track, int c, int chunks, double* fx, double* fy);
+
+/// Makes the per-thread force buffers of chunks 1 … chunks−1 (chunk 0 adds into s.fx) hold
+/// (chunks − 1) N zeros each; they are kept zero between force evaluations.
+void reserve_thread_buffers(State& s, int chunks);
 
 }  // namespace jamflow::sim

@@ -11,13 +11,18 @@ namespace jamflow::sim {
 /// Half Verlet list (i < j in the current particle order) with per-pair contact flags.
 struct NeighbourList {
   std::vector<std::int32_t> i, j;
-  std::vector<std::uint8_t> in_contact;  ///< overlapping at the last force evaluation
+  /// Pair k overlapped at the last tracked force evaluation exactly when in_contact[k] ==
+  /// contact_stamp: each tracked evaluation takes the next stamp and writes it only for the
+  /// pairs in contact, so the ~93 % of pairs not touching cost no store (touching()).
+  std::vector<std::uint8_t> in_contact;
+  std::uint8_t contact_stamp = 1;
   /// Which image of j pair k sees, fixed at the build: code = 5 (s_y + 1) + (s_x + 2), the
   /// image sitting s_y boxes up (x shifted by s_y δ, v_x by s_y γ̇L) and s_x ∈ [−2, 2] boxes
   /// right (lees_edwards_box.hpp).
   /// Valid because particles are wrapped back into the box only at builds.
   std::vector<std::uint8_t> image;
-  std::vector<double> sigma;  ///< σ_ij of each pair (contact range), from the diameters
+  /// σ_ij² of each pair (the contact test r² < σ_ij² without a multiply), from the diameters.
+  std::vector<double> range2;
   /// Pairs [0, interior) see j itself (image code own_image): the pair loop skips the image shift there.
   std::size_t interior = 0;
   double skin = 0.2;
@@ -28,6 +33,23 @@ struct NeighbourList {
   /// is s_y (δ + wraps L) for the image codes fixed at the build.
   long long offset_wraps = 0;
   long long builds = 0;
+
+  bool touching(std::size_t k) const { return in_contact[k] == contact_stamp; }
+  /// Before a tracked evaluation: the next stamp. Stale stamps only ever lie below the
+  /// previous one, and before the byte wraps the flags are reset to 0/1 with stamp 1.
+  void begin_tracked_evaluation() {
+    if (contact_stamp == 255) {
+      for (auto& f : in_contact) f = f == contact_stamp;
+      contact_stamp = 1;
+    }
+    ++contact_stamp;
+  }
+  /// The contact flags as 0/1 (what a checkpoint stores; restored with contact_stamp = 1).
+  std::vector<std::uint8_t> contact_flags() const {
+    std::vector<std::uint8_t> f(in_contact.size());
+    for (std::size_t k = 0; k < f.size(); ++k) f[k] = touching(k);
+    return f;
+  }
 };
 
 struct State {
@@ -40,14 +62,19 @@ struct State {
   double gamma_dot = 0;  ///< shear rate now applied (0 while preparing)
   std::vector<double> x, y, vx, vy, fx, fy, diameter;
   std::vector<double> ux, uy;  ///< non-affine displacement since the last list build
+  /// x, y interleaved, for the pair loop (one 16-byte load per particle, one cache line);
+  /// rewritten by every step's drift and after every list build, so never stale in a step.
+  std::vector<double> xy;
   std::vector<std::int32_t> id;  ///< original particle number (arrays are re-sorted by cell)
   NeighbourList list;
   int threads = 1;  ///< OpenMP threads for the pair and integration loops (a parameter, not state)
-  std::vector<double> thread_fx, thread_fy;  ///< per-chunk force buffers when threads > 1
+  /// Force buffers of chunks 1 … threads−1 (chunk 0 adds into fx), zero between steps.
+  std::vector<double> thread_fx, thread_fy;
 
   void resize(int n) {
     N = n;
     for (auto* v : {&x, &y, &vx, &vy, &fx, &fy, &diameter, &ux, &uy}) v->assign(n, 0.0);
+    xy.assign(2 * static_cast<std::size_t>(n), 0.0);
     id.resize(n);
     for (int k = 0; k < n; ++k) id[k] = k;
   }

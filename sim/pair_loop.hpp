@@ -1,0 +1,105 @@
+#pragma once
+// The pair loop itself, compiled twice: for baseline x86-64 (pair_forces.cpp) and with AVX's
+// three-operand encodings (pair_forces_avx.cpp, -mavx, no FMA: the same IEEE operations in the
+// same order, so the same bits; pair_forces_chunk picks one at run time). Included only there.
+// Contacts are rare (~0.2 per particle at φ = 0.80 against ~3 list pairs per particle), so
+// the loop is mostly a distance test and a well-predicted branch: the hot path is two index
+// loads, one 16-byte load and subtraction of interleaved (x, y) per particle, the squared
+// distance against the pair's stored σ_ij², and a branch; contact flags are stamped only
+// for pairs in contact (NeighbourList::in_contact). Pairs inside the box
+// come first and need no image shift; the few across a boundary follow.
+
+#include <cmath>
+#include <cstdint>
+
+#include "sim/lees_edwards_box.hpp"
+#include "sim/pair_forces.hpp"
+
+namespace jamflow::sim::JAMFLOW_PAIR_LOOP_NS {
+
+/// Two doubles in one SSE register: (x, y) of a particle, loaded and subtracted at once.
+/// may_alias: the storage is a std::vector<double>.
+typedef double v2d __attribute__((vector_size(16), may_alias));
+
+/// Pairs [begin, end) of the list, forces added into fx, fy. Shifted: the pairs see an
+/// image of j (code != own_image), displaced as ImageTable says.
+template <bool Virial, bool Track, bool Shifted>
+void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, const ImageTable& images,
+                std::size_t begin, std::size_t end, double* __restrict fx, double* __restrict fy, PairSums& sums) {
+  const v2d* __restrict xy = reinterpret_cast<const v2d*>(s.xy.data());
+  const double* __restrict vx = s.vx.data();
+  const double* __restrict vy = s.vy.data();
+  const double* __restrict diameter = s.diameter.data();
+  const std::uint32_t* __restrict li = reinterpret_cast<const std::uint32_t*>(s.list.i.data());
+  const std::uint32_t* __restrict lj = reinterpret_cast<const std::uint32_t*>(s.list.j.data());
+  const double* __restrict cut2 = s.list.range2.data();
+  const std::uint8_t* __restrict code = s.list.image.data();
+  double worst = sums.worst_overlap, vir = 0, vir_xy = 0;
+  long long contacts = 0, fresh = 0;
+  int worst_particle = sums.worst_particle;
+  const std::uint8_t stamp = s.list.contact_stamp, previous = static_cast<std::uint8_t>(stamp - 1);
+#pragma GCC unroll 2
+  for (std::size_t k = begin; k < end; ++k) {
+    const std::uint32_t i = li[k], j = lj[k];
+    v2d d = xy[i] - xy[j];
+    if constexpr (Shifted) d -= v2d{images.x[code[k]], images.y[code[k]]};
+    const v2d d2 = d * d;
+    const double r2 = d2[0] + d2[1];
+    if (r2 < cut2[k]) [[unlikely]] {
+      const double dx = d[0], dy = d[1];
+      const double sigma = 0.5 * (diameter[i] + diameter[j]);  // σ_ij, as range2 was made
+      const double dist = std::sqrt(r2);
+      const double nx = dx / dist, ny = dy / dist;
+      double dvx = vx[i] - vx[j];
+      if constexpr (Shifted) dvx -= images.vx[code[k]];  // the image above moves with +γ̇L
+      const double vn = dvx * nx + (vy[i] - vy[j]) * ny;
+      const double overlap = sigma - dist;
+      const double f = overlap - zeta * vn;  // eqs. elastic:force + dis:lin, k = 1
+      fx[i] += f * nx;
+      fy[i] += f * ny;
+      fx[j] -= f * nx;
+      fy[j] -= f * ny;
+      if (overlap > worst * sigma) {
+        worst = overlap / sigma;
+        worst_particle = static_cast<int>(i);
+      }
+      if constexpr (Virial) {
+        vir += dist * f;
+        vir_xy += dx * dy / dist * f;
+        ++contacts;
+      }
+      if constexpr (Track) {
+        fresh += touching[k] != previous;
+        touching[k] = stamp;
+      }
+    }
+  }
+  sums.worst_overlap = worst;
+  sums.worst_particle = worst_particle;
+  sums.virial_trace += vir;
+  sums.virial_xy += vir_xy;
+  sums.contacts += contacts;
+  sums.new_contacts += fresh;
+}
+
+/// Chunk c of `chunks` of both segments (interior, then shifted).
+template <bool Virial, bool Track>
+PairSums chunk(State& s, double zeta, int c, int chunks, double* fx, double* fy) {
+  const ImageTable images(s.L, s.offset + static_cast<double>(s.list.offset_wraps) * s.L, s.gamma_dot);
+  PairSums sums;
+  const std::size_t n_in = s.list.interior, n_out = s.list.i.size() - n_in;
+  std::uint8_t* touching = s.list.in_contact.data();
+  pair_range<Virial, Track, false>(s, touching, zeta, images, n_in * c / chunks, n_in * (c + 1) / chunks, fx, fy,
+                                   sums);
+  pair_range<Virial, Track, true>(s, touching, zeta, images, n_in + n_out * c / chunks,
+                                  n_in + n_out * (c + 1) / chunks, fx, fy, sums);
+  return sums;
+}
+
+
+PairSums chunk_of_list(State& s, double zeta, bool virial, bool track, int c, int chunks, double* fx, double* fy) {
+  if (virial) return track ? chunk<true, true>(s, zeta, c, chunks, fx, fy) : chunk<true, false>(s, zeta, c, chunks, fx, fy);
+  return track ? chunk<false, true>(s, zeta, c, chunks, fx, fy) : chunk<false, false>(s, zeta, c, chunks, fx, fy);
+}
+
+}  // namespace jamflow::sim::JAMFLOW_PAIR_LOOP_NS
