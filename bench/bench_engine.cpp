@@ -1,16 +1,33 @@
-// Engine throughput in particle-steps per second (issue 3, "Speed"): sheared steps with the
-// run's sampling (virial and kinetic sums every 10 steps, collision tracking every step),
-// for the cases of the issue on 1 and 2 threads, plus whole runs (preparation included).
+// Engine throughput in particle-steps per second (issue 3, "Speed"): the sheared stage of a
+// run exactly as run() drives it (collision tracking every step, virial and kinetic sums every
+// sample_every = 10 steps, failure checks), τ_c* = 1.11e-3, for the issue's cases on 1 and 2
+// threads, printed as the Markdown table of the README. Each case is prepared once (preparation
+// is not what is measured) and sheared 2000 steps before the clock starts; every thread count
+// starts from the same copy of that state.
 //
-//   build-sim/bench/bench_engine --benchmark_counters_tabular=true
+//   build-sim/bench/bench_engine                      # the whole table
+//   build-sim/bench/bench_engine --case bi2401 --threads 1 --particle-steps 2e7   # one row
+//
+// Rates are given per CPU second (process CPU time of all threads: what the cores spent) and
+// per wall second (what a user waits); on a shared machine only the first is reproducible
+// under load, and the 2-thread speed-up is meaningful only when two cores are free.
 
-#include <benchmark/benchmark.h>
+#include <time.h>
 
-#include <map>
-#include <memory>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "sim/engine.hpp"
+#include "sim/failure_check.hpp"
 #include "sim/integrator.hpp"
+#include "sim/lees_edwards_box.hpp"
 #include "sim/preparation.hpp"
 #include "sim/sampler.hpp"
 
@@ -19,66 +36,162 @@ using namespace jamflow::sim;
 namespace {
 
 struct Case {
+  const char* name;
+  const char* label;
   int N;
   double phi, e;
   const char* dispersity;
 };
 
-/// Prepared, sheared-in states, one per case (preparation is not what is measured here).
-const State& prepared(const Case& c, const Parameters& p) {
-  static std::map<std::tuple<int, double, double, std::string>, std::unique_ptr<State>> cache;
-  auto key = std::make_tuple(c.N, c.phi, c.e, std::string(c.dispersity));
-  auto& slot = cache[key];
-  if (!slot) {
-    const Derived d = derive(p);
-    long long steps = 0;
-    slot = std::make_unique<State>(prepare_state(p, d, auto_initial_temperature(p, d), steps));
-    const SpringDashpot law{d.zeta};
-    initial_forces(*slot, law, true);
-    for (int k = 0; k < 2000; ++k) velocity_verlet_step(*slot, law, p.dt, false, true);  // leave the start
-  }
-  return *slot;
+const Case cases[] = {
+    {"bi2401", "bi N = 2401, φ = 0.80, e = 0.9", 2401, 0.80, 0.9, "bi"},
+    {"bi2401d", "bi N = 2401, φ = 0.84, e = 0.9", 2401, 0.84, 0.9, "bi"},
+    {"mono2401", "mono N = 2401, φ = 0.50, e = 0.99", 2401, 0.50, 0.99, "mono"},
+    {"bi20000", "bi N = 20000, φ = 0.80, e = 0.9", 20000, 0.80, 0.9, "bi"},
+    {"bi200000", "bi N = 200000, φ = 0.80, e = 0.9", 200000, 0.80, 0.9, "bi"},
+};
+
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-void sheared_steps(benchmark::State& bs, Case c) {
-  const int threads = static_cast<int>(bs.range(0));
-  const Parameters p = parameters_from_json(
-      {{"N", c.N}, {"phi", c.phi}, {"e", c.e}, {"dispersity", c.dispersity}, {"tau_c", 1.11e-3}, {"threads", threads}});
+std::string loadavg() {
+  std::ifstream f("/proc/loadavg");
+  std::string a;
+  f >> a;
+  return a;
+}
+
+template <class T>
+std::size_t bytes(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
+
+/// Heap bytes the state holds (per-particle arrays, the list, the per-thread force buffers).
+std::size_t state_bytes(const State& s) {
+  std::size_t b = 0;
+  for (const auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.fx, &s.fy, &s.diameter, &s.ux, &s.uy, &s.thread_fx, &s.thread_fy})
+    b += bytes(*v);
+  b += bytes(s.id) + bytes(s.list.i) + bytes(s.list.j) + bytes(s.list.in_contact) + bytes(s.list.image) +
+       bytes(s.list.range2) + bytes(s.xy);
+  return b;
+}
+
+Parameters params(const Case& c, int threads) {
+  return parameters_from_json({{"N", c.N}, {"phi", c.phi}, {"e", c.e}, {"dispersity", c.dispersity},
+                               {"tau_c", 1.11e-3}, {"threads", threads}});
+}
+
+struct Row {
+  double cpu_rate, wall_rate, pairs, steps_per_build, Z, bytes_per_particle;
+};
+
+/// `steps` sheared steps as run() takes them in the sampling stage.
+[[gnu::noinline]] Row timed_sheared_steps(State s, const Parameters& p, long long steps) {
   const Derived d = derive(p);
-  State s = prepared(c, p);
-  s.threads = threads;
   const SpringDashpot law{d.zeta};
+  s.threads = p.threads;
   Sampler sampler(MeasureFlags::from(p.measure));
-  long long steps = 0, builds0 = s.list.builds;
-  for (auto _ : bs) {
-    for (int k = 0; k < 100; ++k) {
-      const bool sample = (++steps % p.sample_every) == 0;
-      const PairSums sums = velocity_verlet_step(s, law, p.dt, sample, true);
-      sampler.new_contacts += sums.new_contacts;
-      if (sample) sampler.sample(s, sums, p.dt * p.sample_every);
+  const long long builds0 = s.list.builds;
+  double Zsum = 0;
+  long long nZ = 0;
+  const double c0 = cpu_seconds();
+  const auto w0 = std::chrono::steady_clock::now();
+  for (long long k = 1; k <= steps; ++k) {
+    const bool sample = k % p.sample_every == 0;
+    const PairSums sums = velocity_verlet_step(s, law, p.dt, sample, true);
+    sampler.new_contacts += sums.new_contacts;
+    if (sums.worst_overlap > max_overlap_ratio) std::fprintf(stderr, "overlap failure at step %lld\n", k);
+    if (sample) {
+      if (non_finite(s, k)) std::fprintf(stderr, "non-finite state at step %lld\n", k);
+      sampler.sample(s, sums, p.dt * p.sample_every);
+      Zsum += 2.0 * static_cast<double>(sums.contacts) / s.N, ++nZ;
     }
   }
-  bs.counters["particle_steps_per_s"] = benchmark::Counter(static_cast<double>(c.N) * steps, benchmark::Counter::kIsRate);
-  bs.counters["steps_per_build"] = static_cast<double>(steps) / std::max<long long>(1, s.list.builds - builds0);
-  bs.counters["pairs_per_particle"] = static_cast<double>(s.list.i.size()) / c.N;
-  bs.counters["Z"] = sampler.Z.values.empty() ? 0.0 : sampler.Z.values.back();
+  const double cpu = cpu_seconds() - c0;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  const double ps = static_cast<double>(steps) * s.N;
+  return {ps / cpu, ps / wall, static_cast<double>(s.list.i.size()) / s.N,
+          static_cast<double>(steps) / static_cast<double>(std::max<long long>(1, s.list.builds - builds0)),
+          nZ ? Zsum / static_cast<double>(nZ) : 0.0, static_cast<double>(state_bytes(s)) / s.N};
 }
 
-void whole_run(benchmark::State& bs, Case c) {
-  const Parameters p = parameters_from_json({{"N", c.N}, {"phi", c.phi}, {"e", c.e}, {"dispersity", c.dispersity},
-                                             {"tau_c", 1.11e-3}, {"strain_equil", 1.0}, {"strain_sample", 2.0}});
-  double rate = 0;
-  for (auto _ : bs) rate = run(p).summary["particle_steps_per_s"].get<double>();
-  bs.counters["particle_steps_per_s"] = rate;
+/// The state as a LAMMPS data file (atom_style sphere, triclinic box whose tilt is the
+/// Lees–Edwards offset, brought into (−L/2, L/2]), plus FILE.vars with the shell variables
+/// bench/lammps/side_by_side.sh passes to lmp: gamma_n = 2ζ and erate = γ̇.
+void write_lammps(const State& s, const Derived& d, const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + path);
+  const double tilt = s.offset > 0.5 * s.L ? s.offset - s.L : s.offset;
+  std::fprintf(f, "jamflow bench_engine state\n\n%d atoms\n1 atom types\n\n", s.N);
+  std::fprintf(f, "0 %.17g xlo xhi\n%.17g %.17g ylo yhi\n-0.5 0.5 zlo zhi\n%.17g 0 0 xy xz yz\n\n", s.L,
+               -0.5 * s.L, 0.5 * s.L, tilt);
+  std::fprintf(f, "Atoms # sphere\n\n");
+  for (int k = 0; k < s.N; ++k) {
+    const BoxedParticle q = boxed(s, k);
+    std::fprintf(f, "%d 1 %.17g 1 %.17g %.17g 0\n", k + 1, s.diameter[k], q.x, q.y);
+  }
+  std::fprintf(f, "\nVelocities\n\n");
+  for (int k = 0; k < s.N; ++k) std::fprintf(f, "%d %.17g %.17g 0 0 0 0\n", k + 1, boxed(s, k).vx, s.vy[k]);
+  std::fclose(f);
+  std::ofstream vars(path + ".vars");
+  vars.precision(17);
+  vars << "gamma_n=" << 2 * d.zeta << "\nerate=" << d.gamma_dot << "\n";
+}
+
+std::vector<int> parse_list(const char* a) {
+  std::vector<int> out;
+  for (const char* p = a; *p;) {
+    out.push_back(std::atoi(p));
+    while (*p && *p != ',') ++p;
+    if (*p) ++p;
+  }
+  return out;
 }
 
 }  // namespace
 
-BENCHMARK_CAPTURE(sheared_steps, bi_N2401_phi080, Case{2401, 0.80, 0.9, "bi"})->Arg(1)->Arg(2)->MinTime(2);
-BENCHMARK_CAPTURE(sheared_steps, bi_N2401_phi084, Case{2401, 0.84, 0.9, "bi"})->Arg(1)->Arg(2)->MinTime(2);
-BENCHMARK_CAPTURE(sheared_steps, mono_N2401_phi050, Case{2401, 0.50, 0.99, "mono"})->Arg(1)->Arg(2)->MinTime(2);
-BENCHMARK_CAPTURE(sheared_steps, bi_N20000_phi080, Case{20000, 0.80, 0.9, "bi"})->Arg(1)->Arg(2)->MinTime(2);
-BENCHMARK_CAPTURE(sheared_steps, bi_N200000_phi080, Case{200000, 0.80, 0.9, "bi"})->Arg(1)->Arg(2)->MinTime(3);
-BENCHMARK_CAPTURE(whole_run, bi_N2401_phi080, Case{2401, 0.80, 0.9, "bi"})->Iterations(1)->Unit(benchmark::kSecond);
-
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  std::vector<std::string> names;
+  std::vector<int> threads = {1, 2};
+  double particle_steps = 4e8;  // ~3 s per row at the target rate
+  std::string lammps;           // --write-lammps FILE: the prepared state of the (one) case
+  for (int a = 1; a < argc; ++a) {
+    const bool more = a + 1 < argc;
+    if (!std::strcmp(argv[a], "--case") && more) names.push_back(argv[++a]);
+    else if (!std::strcmp(argv[a], "--threads") && more) threads = parse_list(argv[++a]);
+    else if (!std::strcmp(argv[a], "--particle-steps") && more) particle_steps = std::atof(argv[++a]);
+    else if (!std::strcmp(argv[a], "--write-lammps") && more) lammps = argv[++a];
+    else {
+      std::fprintf(stderr, "usage: bench_engine [--case NAME]... [--threads 1,2] [--particle-steps 4e8] [--write-lammps FILE]\n"
+                           "cases: bi2401 bi2401d mono2401 bi20000 bi200000\n");
+      return 2;
+    }
+  }
+  std::printf("load average at start: %s\n\n", loadavg().c_str());
+  std::printf("| case | threads | particle-steps/s (CPU) | particle-steps/s (wall) | speed-up (wall) | "
+              "pairs/particle | steps/build | Z | bytes/particle |\n|---|---|---|---|---|---|---|---|---|\n");
+  for (const Case& c : cases) {
+    if (!names.empty() && std::find(names.begin(), names.end(), c.name) == names.end()) continue;
+    const Parameters p1 = params(c, 1);
+    const Derived d = derive(p1);
+    long long prep_steps = 0;
+    State s = prepare_state(p1, d, auto_initial_temperature(p1, d), prep_steps);
+    const SpringDashpot law{d.zeta};
+    initial_forces(s, law, true);
+    for (int k = 0; k < 2000; ++k) velocity_verlet_step(s, law, p1.dt, false, true);  // leave the start
+    if (!lammps.empty()) write_lammps(s, d, lammps);
+    const long long steps = std::max<long long>(200, static_cast<long long>(particle_steps / c.N));
+    double wall1 = 0;
+    for (int t : threads) {
+      const Row r = timed_sheared_steps(s, params(c, t), steps);
+      if (t == 1) wall1 = r.wall_rate;
+      char speedup[32] = "";
+      if (t != 1 && wall1 > 0) std::snprintf(speedup, sizeof speedup, "%.2f", r.wall_rate / wall1);
+      std::printf("| %s | %d | %.3g | %.3g | %s | %.2f | %.0f | %.2f | %.0f |\n", c.label, t, r.cpu_rate, r.wall_rate,
+                  speedup, r.pairs, r.steps_per_build, r.Z, r.bytes_per_particle);
+      std::fflush(stdout);
+    }
+  }
+  std::printf("\nload average at end: %s\n", loadavg().c_str());
+}
