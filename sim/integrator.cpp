@@ -71,18 +71,20 @@ namespace {
   }
 }
 
-/// Between drift and forces (one thread): the Lees–Edwards offset, the list criterion and,
-/// when it fires, the rebuild (which moves particles back into the box and re-sorts them);
-/// the contact stamp of a tracked evaluation.
-void advance_box(State& s, double dt, double drift2, bool track) {
+/// Between drift and forces (one thread): the Lees–Edwards offset and the list criterion.
+/// True when the list must be rebuilt.
+bool advance_box(State& s, double dt, double drift2) {
   // No wrapping here: between builds the list's image codes carry the boundary crossings.
   s.offset = advance_offset(s.offset, s.gamma_dot, s.L, dt, &s.list.offset_wraps);
   s.list.strain_since_build += s.gamma_dot * dt;
   s.list.max_drift2 = std::max(s.list.max_drift2, drift2);
-  if (needs_rebuild(s.list)) {
-    build_neighbour_list(s);
-    pack_positions(s);
-  }
+  return needs_rebuild(s.list);
+}
+
+/// After a rebuild (which moved particles back into the box and re-sorted them) and before
+/// the forces (one thread): the interleaved positions, the contact stamp.
+void before_forces(State& s, bool rebuilt, bool track) {
+  if (rebuilt) pack_positions(s);
   if (track) s.list.begin_tracked_evaluation();
 }
 
@@ -91,25 +93,33 @@ void advance_box(State& s, double dt, double drift2, bool track) {
 PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track) {
   const int n = s.N, chunks = std::max(1, s.threads);
   if (s.xy.size() != 2 * static_cast<std::size_t>(n)) s.xy.resize(2 * static_cast<std::size_t>(n));
+  BuildScratch scratch;  // shared by the team when the list is rebuilt
   if (chunks == 1) {
-    advance_box(s, dt, kick_drift(s, dt, 0, n), track);
+    const bool rebuild = advance_box(s, dt, kick_drift(s, dt, 0, n));
+    if (rebuild) build_neighbour_list_in_team(s, scratch);
+    before_forces(s, rebuild, track);
     const PairSums sums = pair_forces_chunk(s, law.zeta, virial, track, 0, 1, s.fx.data(), s.fy.data());
     reduce_kick(s, dt, 1, 0, n);
     return sums;
   }
   // One parallel region per step; chunk c of the particles and of the list is always chunk c
   // (whatever thread runs it), and its forces go to buffer c, added in chunk order: the
-  // result is bit-identical for a given thread count. The drift maximum is exact in any order.
+  // result is bit-identical for a given thread count. The drift maximum is exact in any order,
+  // and the list built by the team is the serial one.
   reserve_thread_buffers(s, chunks);
   const std::size_t N = static_cast<std::size_t>(n);
   std::vector<double> drift(chunks, 0.0);
   std::vector<PairSums> part(chunks);
+  bool rebuild = false;
 #pragma omp parallel num_threads(chunks)
   {
 #pragma omp for schedule(static, 1)
     for (int c = 0; c < chunks; ++c) drift[c] = kick_drift(s, dt, n * c / chunks, n * (c + 1) / chunks);
 #pragma omp single
-    advance_box(s, dt, *std::max_element(drift.begin(), drift.end()), track);
+    rebuild = advance_box(s, dt, *std::max_element(drift.begin(), drift.end()));
+    if (rebuild) build_neighbour_list_in_team(s, scratch);
+#pragma omp single
+    before_forces(s, rebuild, track);
 #pragma omp for schedule(static, 1)
     for (int c = 0; c < chunks; ++c) {
       double* bx = c == 0 ? s.fx.data() : s.thread_fx.data() + (c - 1) * N;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 #include "sim/lees_edwards_box.hpp"
 
 namespace jamflow::sim {
@@ -44,111 +46,124 @@ void set_pair_ranges(State& s) {
   }
 }
 
-void build_neighbour_list(State& s) {
+namespace {
+
+/// Phase 1 (one thread): contacts by original number, wrap into the box, cell sort.
+void prepare_build(State& s, BuildScratch& b) {
   NeighbourList& list = s.list;
-  const double L = s.L, inv_L = 1.0 / L;
+  const double L = s.L;
   double dmax = 0;
   for (double d : s.diameter) dmax = std::max(dmax, d);
   list.sigma_max = dmax;
-  const double range = dmax + list.skin;
+  b.range = dmax + list.skin;
 
   // Contacts before the rebuild, by original particle number.
-  std::vector<std::uint64_t> touching;
+  b.touching.clear();
   for (std::size_t k = 0; k < list.i.size(); ++k)
-    if (list.touching(k)) touching.push_back(pair_key(s.id[list.i[k]], s.id[list.j[k]]));
-  std::sort(touching.begin(), touching.end());
+    if (list.touching(k)) b.touching.push_back(pair_key(s.id[list.i[k]], s.id[list.j[k]]));
+  std::sort(b.touching.begin(), b.touching.end());
 
   // Back into the box: the image codes of the new list refer to these boxed positions.
   for (int k = 0; k < s.N; ++k) wrap_into_box(s, k);
 
-  CellGrid grid;
-  grid.nx = grid.ny = static_cast<int>(std::floor(L / range));
-  const bool use_cells = grid.nx >= 3;
-  std::vector<int> cell_start;
-  std::vector<int> cell;
-  if (use_cells) {
-    grid.w = L / grid.nx;
+  b.nx = static_cast<int>(std::floor(L / b.range));
+  b.use_cells = b.nx >= 3;
+  if (b.use_cells) {
+    CellGrid grid{b.nx, b.nx, L / b.nx};
+    b.w = grid.w;
     const int ncell = grid.nx * grid.ny;
-    cell.resize(s.N);
+    b.cell.resize(s.N);
     std::vector<int> count(ncell + 1, 0);
-    for (int k = 0; k < s.N; ++k) ++count[(cell[k] = grid.cell_of(s.x[k], s.y[k], L)) + 1];
+    for (int k = 0; k < s.N; ++k) ++count[(b.cell[k] = grid.cell_of(s.x[k], s.y[k], L)) + 1];
     for (int c = 0; c < ncell; ++c) count[c + 1] += count[c];
-    cell_start = count;
+    b.cell_start = count;
     std::vector<std::int32_t> order(s.N);
-    for (int k = 0; k < s.N; ++k) order[count[cell[k]]++] = k;  // stable counting sort
+    for (int k = 0; k < s.N; ++k) order[count[b.cell[k]]++] = k;  // stable counting sort
     for (auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.fx, &s.fy, &s.diameter}) permute(*v, order);
     permute(s.id, order);
-    permute(cell, order);
+    permute(b.cell, order);
   }
+}
 
-  // Pairs seeing j itself first, then those across a boundary (their image shift is needed).
-  std::vector<std::int32_t> bi, bj;
-  std::vector<std::uint8_t> bcode;
-  bi.reserve(list.i.size() - list.interior + 64);
-  bj.reserve(list.i.size() - list.interior + 64);
-  bcode.reserve(list.i.size() - list.interior + 64);
-  list.i.clear();  // keeps the capacity: the list's size changes little between builds
-  list.j.clear();
+/// Phase 2 (any thread): the pairs (a, b > a) of particles a in [a0, a1), those seeing b
+/// itself and those seeing an image kept apart, in the order of a.
+void scan_pairs(const State& s, const BuildScratch& b, int a0, int a1, BuildScratch::Part& out) {
+  const double L = s.L, inv_L = 1.0 / L, skin = s.list.skin;
+  out.i.clear(), out.j.clear(), out.bi.clear(), out.bj.clear(), out.bcode.clear();
   // b seen through the image s_y boxes up and s_x boxes right: the pair vector in the order of
   // operations of nearest_image (so the same bits), and its image code.
-  auto consider = [&](int a, int b, double sy, double sx) {
-    double dy = s.y[a] - s.y[b];
+  auto consider = [&](int p, int q, double sy, double sx) {
+    double dy = s.y[p] - s.y[q];
     dy -= sy * L;
-    double dx = s.x[a] - s.x[b] - sy * s.offset;
+    double dx = s.x[p] - s.x[q] - sy * s.offset;
     dx -= L * sx;
-    const double cut = 0.5 * (s.diameter[a] + s.diameter[b]) + list.skin;
+    const double cut = 0.5 * (s.diameter[p] + s.diameter[q]) + skin;
     if (dx * dx + dy * dy < cut * cut) {
       const auto code = static_cast<std::uint8_t>(5 * (static_cast<int>(sy) + 1) + (static_cast<int>(sx) + 2));
       if (code == own_image) {
-        list.i.push_back(a);
-        list.j.push_back(b);
+        out.i.push_back(p);
+        out.j.push_back(q);
       } else {
-        bi.push_back(a);
-        bj.push_back(b);
-        bcode.push_back(code);
+        out.bi.push_back(p);
+        out.bj.push_back(q);
+        out.bcode.push_back(code);
       }
     }
   };
-  if (use_cells) {
-    // Each cell of a's 3 × 3 stencil is visited once (nx, ny >= 3) and a pair within range of
-    // a cell-list neighbour is seen only through the image the visit implies (range <= L/3),
-    // so that image is the nearest one: no rounding per candidate.
-    for (int a = 0; a < s.N; ++a) {
-      const int cy = cell[a] / grid.nx;
-      for (int drow = -1; drow <= 1; ++drow) {
-        int row = cy + drow;
-        double shift = 0;  // which image of the row: its x positions appear displaced by shift δ
-        if (row < 0) row += grid.ny, shift = -1;
-        if (row >= grid.ny) row -= grid.ny, shift = 1;
-        // Columns whose image (x + shift δ) can lie within `range` of x_a.
-        const double xc = s.x[a] - shift * s.offset;
-        const int c0 = static_cast<int>(std::floor((xc - range) / grid.w));
-        const int c1 = static_cast<int>(std::floor((xc + range) / grid.w));
-        for (int c = c0; c <= c1; ++c) {
-          const int col = ((c % grid.nx) + grid.nx) % grid.nx;
-          const double sx = static_cast<double>((c - col) / grid.nx);
-          const int id = row * grid.nx + col;
-          for (int b = std::max(cell_start[id], a + 1); b < cell_start[id + 1]; ++b) consider(a, b, shift, sx);
-        }
+  if (!b.use_cells) {
+    for (int p = a0; p < a1; ++p)
+      for (int q = p + 1; q < s.N; ++q) {
+        const PairVector r = nearest_image(s.x[p], s.y[p], s.x[q], s.y[q], L, inv_L, s.offset);
+        consider(p, q, r.shift, r.shift_x);
+      }
+    return;
+  }
+  // Each cell of a's 3 × 3 stencil is visited once (nx, ny >= 3) and a pair within range of
+  // a cell-list neighbour is seen only through the image the visit implies (range <= L/3),
+  // so that image is the nearest one: no rounding per candidate.
+  const int nx = b.nx, ny = b.nx;
+  for (int p = a0; p < a1; ++p) {
+    const int cy = b.cell[p] / nx;
+    for (int drow = -1; drow <= 1; ++drow) {
+      int row = cy + drow;
+      double shift = 0;  // which image of the row: its x positions appear displaced by shift δ
+      if (row < 0) row += ny, shift = -1;
+      if (row >= ny) row -= ny, shift = 1;
+      // Columns whose image (x + shift δ) can lie within `range` of x_a.
+      const double xc = s.x[p] - shift * s.offset;
+      const int c0 = static_cast<int>(std::floor((xc - b.range) / b.w));
+      const int c1 = static_cast<int>(std::floor((xc + b.range) / b.w));
+      for (int c = c0; c <= c1; ++c) {
+        const int col = ((c % nx) + nx) % nx;
+        const double sx = static_cast<double>((c - col) / nx);
+        const int id = row * nx + col;
+        for (int q = std::max(b.cell_start[id], p + 1); q < b.cell_start[id + 1]; ++q) consider(p, q, shift, sx);
       }
     }
-  } else {
-    for (int a = 0; a < s.N; ++a)
-      for (int b = a + 1; b < s.N; ++b) {
-        const PairVector r = nearest_image(s.x[a], s.y[a], s.x[b], s.y[b], L, inv_L, s.offset);
-        consider(a, b, r.shift, r.shift_x);
-      }
+  }
+}
+
+/// Phase 3 (one thread): the parts joined in chunk order (the same list for any number of
+/// chunks), pair ranges, contact flags carried over, drift accumulators reset.
+void finish_build(State& s, BuildScratch& b) {
+  NeighbourList& list = s.list;
+  list.i.clear(), list.j.clear();  // keeps the capacity: the list's size changes little between builds
+  for (const auto& part : b.parts) {
+    list.i.insert(list.i.end(), part.i.begin(), part.i.end());
+    list.j.insert(list.j.end(), part.j.begin(), part.j.end());
   }
   list.interior = list.i.size();
-  list.i.insert(list.i.end(), bi.begin(), bi.end());
-  list.j.insert(list.j.end(), bj.begin(), bj.end());
   list.image.assign(list.interior, own_image);
-  list.image.insert(list.image.end(), bcode.begin(), bcode.end());
+  for (const auto& part : b.parts) {
+    list.i.insert(list.i.end(), part.bi.begin(), part.bi.end());
+    list.j.insert(list.j.end(), part.bj.begin(), part.bj.end());
+    list.image.insert(list.image.end(), part.bcode.begin(), part.bcode.end());
+  }
   set_pair_ranges(s);
   list.in_contact.assign(list.i.size(), 0);
-  if (!touching.empty())
+  if (!b.touching.empty())
     for (std::size_t k = 0; k < list.i.size(); ++k)
-      if (std::binary_search(touching.begin(), touching.end(), pair_key(s.id[list.i[k]], s.id[list.j[k]])))
+      if (std::binary_search(b.touching.begin(), b.touching.end(), pair_key(s.id[list.i[k]], s.id[list.j[k]])))
         list.in_contact[k] = list.contact_stamp;
   std::fill(s.ux.begin(), s.ux.end(), 0.0);
   std::fill(s.uy.begin(), s.uy.end(), 0.0);
@@ -156,6 +171,28 @@ void build_neighbour_list(State& s) {
   list.max_drift2 = 0;
   list.offset_wraps = 0;
   ++list.builds;
+}
+
+}  // namespace
+
+void build_neighbour_list_in_team(State& s, BuildScratch& b) {
+#pragma omp single
+  {
+    prepare_build(s, b);
+    b.parts.resize(static_cast<std::size_t>(omp_get_num_threads()));
+  }
+  const int chunks = static_cast<int>(b.parts.size());
+#pragma omp for schedule(static, 1)
+  for (int c = 0; c < chunks; ++c)
+    scan_pairs(s, b, static_cast<int>(static_cast<long long>(s.N) * c / chunks),
+               static_cast<int>(static_cast<long long>(s.N) * (c + 1) / chunks), b.parts[c]);
+#pragma omp single
+  finish_build(s, b);
+}
+
+void build_neighbour_list(State& s) {
+  BuildScratch b;
+  build_neighbour_list_in_team(s, b);
 }
 
 std::vector<std::pair<int, int>> brute_force_pairs(const State& s, double extra) {

@@ -19,6 +19,26 @@ namespace jamflow::sim {
 /// accumulators. Deterministic: a function of the state only.
 void build_neighbour_list(State& s);
 
+/// What the phases of a build share (cell grid, sorted old contacts, per-chunk pair lists).
+struct BuildScratch {
+  struct Part {
+    std::vector<std::int32_t> i, j, bi, bj;
+    std::vector<std::uint8_t> bcode;
+  };
+  double range = 0, w = 0;
+  int nx = 0;
+  bool use_cells = false;
+  std::vector<int> cell, cell_start;
+  std::vector<std::uint64_t> touching;
+  std::vector<Part> parts;
+};
+
+/// The same build by the threads of the enclosing OpenMP team (every thread calls it, with
+/// one shared scratch): the sort runs on one thread, the pair scan is cut into one chunk per
+/// thread, joined in chunk order, so the list is the same for any team size. Outside a
+/// parallel region it is the serial build.
+void build_neighbour_list_in_team(State& s, BuildScratch& scratch);
+
 /// Fills list.range2 (σ_ij²) from the diameters (after a build or a checkpoint restore).
 void set_pair_ranges(State& s);
 
