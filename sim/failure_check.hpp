@@ -28,15 +28,16 @@ struct Failure {
   }
 };
 
-/// The first particle with a non-finite position or velocity. A vectorisable pass first (a
-/// double is NaN or ±Inf exactly when its exponent bits are all ones: an integer OR-reduction,
-/// no branch per value); the search for the particle runs only when it finds one.
+/// The first particle with a non-finite position or velocity. A vectorisable pass first: a
+/// double is NaN or ±Inf exactly when its exponent bits are all ones, and then adding one unit
+/// of the exponent's lowest bit carries into bit 63 (and/add/or on 64-bit lanes, no branch,
+/// no compare); the search for the particle runs only when that bit is set.
 inline std::optional<Failure> non_finite(const State& s, long long step) {
-  constexpr std::uint64_t exponent = 0x7ff0000000000000ull;
-  std::uint64_t bad = 0;
+  constexpr std::uint64_t exponent = 0x7ff0000000000000ull, unit = 0x0010000000000000ull;
+  std::uint64_t carry = 0;
   for (const std::vector<double>* v : {&s.x, &s.y, &s.vx, &s.vy})
-    for (int k = 0; k < s.N; ++k) bad |= static_cast<std::uint64_t>((std::bit_cast<std::uint64_t>((*v)[k]) & exponent) == exponent);
-  if (!bad) return std::nullopt;
+    for (int k = 0; k < s.N; ++k) carry |= (std::bit_cast<std::uint64_t>((*v)[k]) & exponent) + unit;
+  if (!(carry >> 63)) return std::nullopt;
   const std::pair<const char*, const std::vector<double>*> arrays[] = {
       {"x", &s.x}, {"y", &s.y}, {"vx", &s.vx}, {"vy", &s.vy}};
   for (const auto& [name, v] : arrays)
