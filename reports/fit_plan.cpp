@@ -17,6 +17,10 @@ bool starts_with(const std::string& s, const std::string& p) { return s.rfind(p,
 // Where the paper sees the −1 forms hold: below φ ≈ 0.83, where P_d*, η_d* start to deviate
 // (text of P_eta_poly_e0.1), and above ≈ 0.75 (η_d* holds only near φ_max, P_eta_poly_wide).
 constexpr std::pair<double, double> kMinus1Window{0.75, 0.83};
+// Where the OH forms can hold below jamming: the last ~0.02 below φ_J ≈ 0.85. At reduced
+// scales (τ_c* ≥ 3.5e-5) the OH regime is narrow for e ≥ 0.99 and the plateau (width
+// ~τ_c*^{2/5}) blurs it, so no automatic window passes the χ² test; this one still locates φ_J.
+constexpr std::pair<double, double> kOHWindow{0.835, 0.85};
 
 FitRecord make(const FigureSpec& spec, const CampaignData& data, std::string name,
                std::string purpose, std::string model,
@@ -80,6 +84,8 @@ std::vector<FitRecord> plan_fits(const FigureSpec& spec, const CampaignData& dat
     out.push_back(make(spec, data, "P_J+eta_J",
                        "phi_J, a, b of the OH forms at the stiffest tau_c*", "P_J+eta_J",
                        {{"tau_c", stiff}}));
+    out.back().fallback_window = kOHWindow;
+    out.back().fallback_range_name = "the OH range below phi_J";
     out.push_back(make(spec, data, "crossover",
                        "the crossover phi_x between the -1 and OH regimes at the stiffest tau_c*",
                        "crossover", {{"tau_c", stiff}}));
@@ -156,7 +162,7 @@ void run_fits(std::vector<FitRecord>& fits, const fits::Table& table) {
     try {
       f.result = fits::fit(rows, f.request);
       f.purpose += fmt::format(" (the automatic window found no acceptable fit: \"{}\"; fitted "
-                               "on the paper's -1 range {}:{} instead)", f.error,
+                               "on {} {}:{} instead)", f.error, f.fallback_range_name,
                                f.fallback_window->first, f.fallback_window->second);
       f.error.clear();
     } catch (const std::exception& e) {

@@ -26,6 +26,7 @@ struct FitRecord {
   fits::FitRequest request;
   /// Tried when the automatic window finds no acceptable fit (the request then records it).
   std::optional<std::pair<double, double>> fallback_window;
+  std::string fallback_range_name = "the paper's -1 range";  ///< said in `purpose` when used
   /// A table derived from the campaign's for this fit (written to table_file); the fit uses
   /// it instead of the campaign table.
   std::optional<fits::Table> derived;

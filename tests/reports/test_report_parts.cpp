@@ -3,6 +3,12 @@
 
 #include <cmath>
 
+#include <fmt/core.h>
+
+#include "fits/theory.hpp"
+#include "reports/campaign_data.hpp"
+#include "reports/figure_catalog.hpp"
+
 #include "reports/figure_table.hpp"
 #include "reports/fit_plan.hpp"
 #include "reports/phase_diagram.hpp"
@@ -79,6 +85,40 @@ TEST(TheoryCurves, ScalingFormsStopAtTheirDivergence) {
 TEST(FitPlan, NearestBelowPicksTheClosestAdmissibleValue) {
   EXPECT_EQ(*nearest_below({0.84, 0.845, 0.85, 0.855}, 0.8525, 0.8525), 0.85);
   EXPECT_FALSE(nearest_below({0.86}, 0.8525, 0.8525));
+}
+
+// At reduced scales the OH forms hold only in the last ~0.02 below φ_J, and the automatic
+// window (p(χ²) ≥ 0.01 on ≥ 5 points) can find nothing: the report's OH fit must then fall back
+// to the OH range below φ_J, say so, and still locate φ_J. The data: the OH forms with φ_J =
+// 0.8525, a = 0.035, b = 0.0015, times a ±5 % wobble against 0.5 % error bars (χ²/dof ≫ 1 on
+// every window, so every automatic window fails).
+TEST(FitPlan, OhFitFallsBackToTheRangeBelowPhiJWhenNoAutomaticWindowPasses) {
+  const FigureSpec* spec = find_figure("P_eta_poly_e0.99");
+  ASSERT_NE(spec, nullptr);
+  CampaignData data;
+  data.name = "P_eta_poly_e0.99-quick";
+  data.table.columns = {"tau_c", "phi", "P_star", "P_star_err", "eta_star", "eta_star_err"};
+  int k = 0;
+  for (double phi : {0.70, 0.75, 0.78, 0.80, 0.815, 0.825, 0.835, 0.84, 0.845, 0.85}) {
+    const double wobble = 1 + 0.05 * (k++ % 2 ? 1 : -1);
+    const double P = jamflow::fits::theory::P_J_star(phi, 0.8525, 0.035) * wobble;
+    const double eta = jamflow::fits::theory::eta_J_star(phi, 0.8525, 0.0015) * wobble;
+    data.table.rows.push_back({"3.51e-05", fmt::format("{}", phi), fmt::format("{}", P),
+                               fmt::format("{}", 0.005 * P), fmt::format("{}", eta),
+                               fmt::format("{}", 0.005 * eta)});
+  }
+  auto fits = plan_fits(*spec, data);
+  run_fits(fits, data.table);
+  const FitRecord* oh = nullptr;
+  for (const auto& f : fits)
+    if (f.key == "P_eta_poly_e0.99/P_J+eta_J") oh = &f;
+  ASSERT_NE(oh, nullptr);
+  EXPECT_TRUE(oh->error.empty()) << oh->error;
+  EXPECT_NE(oh->purpose.find("the OH range below phi_J 0.835:0.85"), std::string::npos) << oh->purpose;
+  const auto phi_J = oh->param("phi_J");
+  ASSERT_TRUE(phi_J);
+  // Four points of alternating ±5 % bias move φ_J by ~5 % of the distance to the nearest point.
+  EXPECT_NEAR(phi_J->first, 0.8525, 0.002);
 }
 
 }  // namespace
