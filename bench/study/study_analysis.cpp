@@ -16,6 +16,11 @@ struct CellStat {
   double mean = NAN, se_spread = NAN;  ///< mean of the seed means, and its spread error sd/√n
   double err_run = NAN;                ///< typical error bar of one run: rms of the reported errors
   double se_reported = NAN;            ///< error of the mean from the reported bars: √Σerr² / n
+  double sd = NAN;                     ///< scatter of one run over seeds (sample standard deviation)
+  /// Error of the mean used for biases: the larger of the reported-bar and the seed-spread
+  /// error, because the reported bar is too small where the series is correlated longer than
+  /// the engine's blocks (χ²/dof ≫ 1, mono φ = 0.5 T*).
+  double se_mean = NAN;
   double chi2 = 0;                     ///< Σ (x_i − x̄)² / err_i², n − 1 degrees of freedom
 };
 
@@ -45,6 +50,8 @@ CellStat stat_of(const std::vector<const RunRecord*>& runs, const std::string& n
     if (x.err > 0) c.chi2 += (x.mean - c.mean) * (x.mean - c.mean) / (x.err * x.err);
   }
   c.se_spread = c.n > 1 ? std::sqrt(ss / (c.n - 1) / c.n) : NAN;
+  c.sd = c.n > 1 ? std::sqrt(ss / (c.n - 1)) : NAN;
+  c.se_mean = c.n > 1 ? std::max(c.se_reported, c.se_spread) : c.se_reported;
   return c;
 }
 
@@ -102,7 +109,7 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
     const Cell* ref = reference_of(group_named(c.group), c.state);
     if (!ref) return Bias{};
     const CellStat &x = c.stat.at(obs), &r = ref->stat.at(obs);
-    const double e2 = (&c == ref ? 0 : x.se_reported * x.se_reported) + r.se_reported * r.se_reported;
+    const double e2 = (&c == ref ? 0 : x.se_mean * x.se_mean) + r.se_mean * r.se_mean;
     return Bias{(x.mean - r.mean) / r.mean, std::sqrt(&c == ref ? 0 : e2) / std::abs(r.mean)};
   };
   // The truth is Δt = 0.02 at the largest N. Knobs varied around Δt = 0.2 add the Δt = 0.2
@@ -123,14 +130,15 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
   };
 
   std::ofstream knobs(dir / "knobs.csv");
-  knobs << "group,state,knob,value,obs,n,mean,se_spread,err_run,rel_err_run,rel_bias,rel_bias_err,"
+  knobs << "group,state,knob,value,obs,n,mean,se_spread,err_run,rel_err_run,rel_sd_run,rel_bias,rel_bias_err,"
            "rel_bias_truth,rel_bias_truth_err,rel_total_truth,chi2,dof,cpu_s,particle_steps,strain_sampled\n";
   std::ofstream pareto(dir / "pareto.csv");
   pareto << "state,obs,group,value,cpu_s,particle_steps,rel_total_truth,on_front\n";
   std::ofstream md(dir / "tables.md");
   md << "Engine: " << (runs.empty() ? "?" : runs.begin()->second.engine_version) << ", scale " << plan.scale
-     << ". Bias in % of the group's reference (± its error), err/run = the engine's error bar of one run in %, "
-        "truth = Δt 0.02 at the largest N.\n";
+     << ". Bias in % of the group's reference (± its error: the larger of the reported-bar and the seed-spread "
+        "error of the means), err/run = the engine's error bar of one run in % (in brackets the scatter of one run "
+        "over seeds, sd), truth = Δt 0.02 at the largest N.\n";
   for (const Group& g : plan.groups) {
     md << "\n#### " << g.name << " (knob " << g.knob << ", reference "
        << (g.reference_group.empty() ? g.name : g.reference_group) << " = " << g.reference_value << ")\n\n"
@@ -140,15 +148,17 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
     for (const auto& [k, c] : cells) {
       if (c.group != g.name) continue;
       const Cell* ref = reference_of(g, c.state);
-      for (const auto& obs : recorded_observables) {
+      for (const auto& obs : study_observables) {
         const CellStat& s = c.stat.at(obs);
         const Bias b = bias_of(c, obs), t = truth_bias(c, obs);
         const double rel_run = s.err_run / std::abs(s.mean);
-        const double total = std::hypot(t.rel, rel_run);
+        // One run's statistical error is what it scatters by over seeds when that exceeds its bar.
+        const double rel_scatter = std::isfinite(s.sd) ? std::max(rel_run, s.sd / std::abs(s.mean)) : rel_run;
+        const double total = std::hypot(t.rel, rel_scatter);
         char line[512];
-        std::snprintf(line, sizeof line, "%s,%s,%s,%.6g,%s,%d,%.8g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%d,%.4g,%.4g,%.4g\n",
+        std::snprintf(line, sizeof line, "%s,%s,%s,%.6g,%s,%d,%.8g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%d,%.4g,%.4g,%.4g\n",
                       g.name.c_str(), c.state.c_str(), g.knob.c_str(), c.value, obs.c_str(), s.n, s.mean, s.se_spread,
-                      s.err_run, rel_run, b.rel, b.rel_err, t.rel, t.rel_err, total, s.chi2, s.n - 1, c.cpu_s,
+                      s.err_run, rel_run, s.sd / std::abs(s.mean), b.rel, b.rel_err, t.rel, t.rel_err, total, s.chi2, s.n - 1, c.cpu_s,
                       c.particle_steps, c.strain_sampled);
         knobs << line;
         if (std::isfinite(total) && g.name != "threads" && g.name != "stiff_dt" && g.name != "adaptive")
@@ -167,7 +177,10 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
       }
       for (const char* obs : {"P_star", "eta_star", "T_star"}) {
         const CellStat& s = c.stat.at(obs);
-        std::snprintf(buf, sizeof buf, " %.2f |", pct(s.err_run / std::abs(s.mean)));
+        if (std::isfinite(s.sd))
+          std::snprintf(buf, sizeof buf, " %.2f (%.2f) |", pct(s.err_run / std::abs(s.mean)), pct(s.sd / std::abs(s.mean)));
+        else
+          std::snprintf(buf, sizeof buf, " %.2f |", pct(s.err_run / std::abs(s.mean)));
         row += buf;
       }
       const Bias t = truth_bias(c, "P_star");
@@ -245,8 +258,8 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
   ad << "state,target,adaptive_runs,adaptive_strain_mean,adaptive_strain_max,adaptive_cpu_s,adaptive_worst_rel_max,"
         "fixed_c_median,fixed_c_max,fixed_strain_median,fixed_strain_max,fixed_cpu_s_median,fixed_cpu_s_max\n";
   md << "\n#### adaptive stop (target " << plan.adaptive_target << ") against fixed strain\n\n"
-     << "| state | adaptive: sampled strain mean (max) | CPU s/run | fixed strain for the median (every) seed | "
-        "CPU s/run |\n|---|---|---|---|---|\n";
+     << "| state | adaptive runs that reached it | adaptive: sampled strain mean (max) | CPU s/run | "
+        "fixed strain for the median (every) seed | CPU s/run |\n|---|---|---|---|---|---|\n";
   double sum_ad = 0, sum_fixed_all = 0, strain_fixed_all = 0;
   std::map<std::string, std::pair<double, double>> cost_line;  // state → (a, b): cpu = a + b · strain
   for (const StatePoint& st : plan.states) {
@@ -254,9 +267,11 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
     for (const auto& [k, c] : cells)
       if (c.group == "sampling" && c.state == st.name)
         for (const RunRecord* r : c.runs) {
-          cs.push_back(r->worst_rel_error * std::sqrt(r->strain_sampled));
           xs.push_back(plan.strain_equil + r->strain_sampled);
           ys.push_back(r->cpu_s);
+          // Short runs' bars are too small (χ²/dof ≫ 1 below strain 2): take c from the long ones.
+          if (2 * c.value < group_named("sampling").reference_value) continue;
+          cs.push_back(r->worst_rel_error * std::sqrt(r->strain_sampled));
         }
     const Cell* a = nullptr;
     for (const auto& [k, c] : cells)
@@ -273,13 +288,17 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
     const double s_med = std::pow(c_med / tgt, 2), s_max = std::pow(c_max / tgt, 2);
     const double cpu_med = icpt + slope * (plan.strain_equil + s_med), cpu_max = icpt + slope * (plan.strain_equil + s_max);
     double s_mean = 0, s_top = 0;
-    for (const RunRecord* r : a->runs) s_mean += r->strain_sampled / a->runs.size(), s_top = std::max(s_top, r->strain_sampled);
+    int reached = 0;  // the others stopped at strain_max with their error still above the target
+    for (const RunRecord* r : a->runs) {
+      s_mean += r->strain_sampled / a->runs.size(), s_top = std::max(s_top, r->strain_sampled);
+      reached += r->worst_rel_error <= tgt;
+    }
     ad << st.name << ',' << tgt << ',' << a->runs.size() << ',' << s_mean << ',' << s_top << ',' << a->cpu_s << ','
        << a->worst_rel << ',' << c_med << ',' << c_max << ',' << s_med << ',' << s_max << ',' << cpu_med << ','
        << cpu_max << '\n';
     char buf[256];
-    std::snprintf(buf, sizeof buf, "| %s | %.2f (%.2f) | %.3g | %.2f (%.2f) | %.3g (%.3g) |\n", st.name.c_str(), s_mean,
-                  s_top, a->cpu_s, s_med, s_max, cpu_med, cpu_max);
+    std::snprintf(buf, sizeof buf, "| %s | %d of %zu | %.2f (%.2f) | %.3g | %.2f (%.2f) | %.3g (%.3g) |\n", st.name.c_str(),
+                  reached, a->runs.size(), s_mean, s_top, a->cpu_s, s_med, s_max, cpu_med, cpu_max);
     md << buf;
     sum_ad += a->cpu_s;
     strain_fixed_all = std::max(strain_fixed_all, s_max);
@@ -288,7 +307,7 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
   for (const auto& [name, line] : cost_line) sum_fixed_all += line.first + line.second * (plan.strain_equil + strain_fixed_all);
   ad << "all,," << cost_line.size() << ",,,," << sum_ad << ",,,,," << strain_fixed_all << ",," << sum_fixed_all << '\n';
   char buf[256];
-  std::snprintf(buf, sizeof buf, "| all states, one fixed strain | | %.3g (sum) | %.2f | %.3g (sum) |\n", sum_ad,
+  std::snprintf(buf, sizeof buf, "| all states, one fixed strain | | | %.3g (sum) | %.2f | %.3g (sum) |\n", sum_ad,
                 strain_fixed_all, sum_fixed_all);
   md << buf;
   std::fprintf(stdout, "wrote %s/{knobs,errorbars,pareto,adaptive}.csv and tables.md (%zu runs)\n", dir.c_str(),
