@@ -47,16 +47,17 @@ SCALES = {
         "snap_strain": (0.5, 1.0),
         "checkpoint_interval_s": 30,
     },
-    # Minutes on two cores. Budget: 15 min x 2 cores at the engine's measured ~1e7
-    # particle-steps/s per core (jamflow sim, N = 512, phi = 0.84) is 1.8e10 particle-steps;
-    # these campaigns plan ~1.2e10, leaving room for preparation and a loaded machine.
-    # e = 0.9 (the exponents and phi_J) gets N = 512 and five tau_c*; the other e N = 256;
-    # the monodisperse sweeps N = 128 (the shear-band runs N = 512).
+    # Minutes on two cores. Budget: 15 min x 2 cores at the engine's measured ~8e7
+    # particle-steps per CPU-second (whole runs, preparation included, measured on the quick
+    # scale itself) is ~1.4e11 particle-steps; these campaigns plan ~3.1e10, leaving room for
+    # a loaded or slower machine. e = 0.9 (the exponents, phi_J, the collapse) gets N = 512 and
+    # seven tau_c* over 1.5 decades; the other e N = 256 and four tau_c*; the monodisperse
+    # sweeps N = 128 (the shear-band runs N = 512).
     "quick": {
         "N_mono": 128, "N_poly": 256, "N_poly_e09": 512, "N_snap": 512,
         "tau_mono": [1.11e-3, 3.51e-4, 1.11e-4], "tau_stiff": 1.11e-4,
-        "tau_poly": [1.11e-3, 3.51e-4, 1.11e-4],
-        "tau_poly_e09": [1.11e-3, 6.24e-4, 3.51e-4, 1.97e-4, 1.11e-4],
+        "tau_poly": [1.11e-3, 3.51e-4, 1.11e-4, 3.51e-5],
+        "tau_poly_e09": [1.11e-3, 6.24e-4, 3.51e-4, 1.97e-4, 1.11e-4, 6.24e-5, 3.51e-5],
         "tau_wide": [1.11e-3, 1.11e-4],
         "phi_mono": [0.1, 0.3, 0.5, 0.6, 0.65, 0.7, 0.72, 0.75, 0.8, 0.85],
         "phi_poly": [0.7, 0.75, 0.78, 0.8, 0.815, 0.825, 0.835, 0.84, 0.845, 0.85],
@@ -65,7 +66,7 @@ SCALES = {
         # softer runs are cheap per unit strain: give them longer averages
         "strain": lambda tau, e: (2.0, 8.0) if tau >= 1e-3 else (2.0, 5.0) if tau >= 5e-4 else
                   (1.5, 4.0) if tau >= 3e-4 else (1.5, 2.5) if tau >= 1.5e-4 else
-                  (2.0 if e >= 0.99 else 1.0, 2.0),
+                  (2.0, 4.0),
         "snap_strain": (3.0, 3.0),
         "checkpoint_interval_s": 60,
     },
