@@ -4,6 +4,7 @@
 // `jamflow run --executor slurm`; and six short runs bundled three per array task, with the
 // results of a local execution. Skipped, with the reason printed, where SLURM cannot start.
 #include <gtest/gtest.h>
+#include <sys/file.h>
 
 #include <cstdlib>
 
@@ -32,6 +33,11 @@ class SlurmCluster : public ::testing::Environment {
       g_skip_reason = "SLURM is not installed (munge slurmctld slurmd slurm-client; scripts/quickstart.sh test installs them)";
       return;
     }
+    // One test cluster at a time on this machine: `ctest -j` runs each case as its own
+    // process, and each would start a cluster on the same ports (the second then fails to
+    // start and skips). The lock is released at TearDown, or when this process dies.
+    lock_fd_ = ::open("/tmp/jamflow-slurm-test.lock", O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (lock_fd_ >= 0) ::flock(lock_fd_, LOCK_EX);
     // Own directory and ports, so a cluster someone else runs on this machine is left alone.
     g_slurm_dir = "/tmp/jamflow-slurm-test-" + std::to_string(::getpid());
     const std::string env = "SLURM_CI_DIR=" + g_slurm_dir +
@@ -50,10 +56,14 @@ class SlurmCluster : public ::testing::Environment {
     if (!std::getenv("SLURM_CONF")) g_skip_reason = "the SLURM recipe printed no SLURM_CONF";
   }
   void TearDown() override {
-    if (g_slurm_dir.empty() || !g_skip_reason.empty()) return;
-    run_command("SLURM_CI_DIR=" + g_slurm_dir + " SLURM_CI_CTLD_PORT=16917 SLURM_CI_SLURMD_PORT=16918 bash " +
-                slurm_script() + " down");
+    if (!g_slurm_dir.empty() && g_skip_reason.empty())
+      run_command("SLURM_CI_DIR=" + g_slurm_dir + " SLURM_CI_CTLD_PORT=16917 SLURM_CI_SLURMD_PORT=16918 bash " +
+                  slurm_script() + " down");
+    if (lock_fd_ >= 0) ::close(lock_fd_);
   }
+
+ private:
+  int lock_fd_ = -1;
 };
 const auto* const cluster = ::testing::AddGlobalTestEnvironment(new SlurmCluster);
 
