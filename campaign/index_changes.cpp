@@ -15,9 +15,12 @@ namespace jamflow::campaign {
 void mark_changed(const std::filesystem::path& ws, std::string_view what) noexcept {
   try {
     static thread_local std::mt19937_64 rng{std::random_device{}()};
+    // Not a workspace (a worker given a wrong --workspace): nothing is cached, nothing to mark,
+    // and no directory is created there.
+    if (!std::filesystem::is_directory(layout::runs_dir(ws))) return;
     const auto dir = layout::index_changes_dir(ws);
     std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
+    std::filesystem::create_directory(dir, ec);
     const auto name = dir / fmt::format("{}.{}.{:016x}", what, ::getpid(), rng());
     const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd >= 0) {
