@@ -22,6 +22,10 @@ add_library(jamflow_campaign
   workspace_reader.cpp
   workspace_writer.cpp)
 target_include_directories(jamflow_campaign PUBLIC ${CMAKE_SOURCE_DIR})
+# The public headers: what reports/, app/ and other users include. The rest of campaign/*.hpp
+# is internal (tests and bench/bench_status reach into it on purpose).
+target_sources(jamflow_campaign PUBLIC FILE_SET HEADERS BASE_DIRS ${CMAKE_SOURCE_DIR}
+  FILES campaign.hpp atomic_file.hpp)
 target_link_libraries(jamflow_campaign
   PUBLIC jamflow_sim nlohmann_json::nlohmann_json jamflow_options
   PRIVATE jamflow_hdf5 jamflow_version fmt::fmt Threads::Threads)

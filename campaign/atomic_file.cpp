@@ -20,7 +20,7 @@ namespace {
 }
 }  // namespace
 
-void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
+void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
   // The temporary name carries pid and a random number: two processes writing the same file
   // (two `jamflow run` refreshing the index) never share a temporary.
   static thread_local std::mt19937_64 rng{std::random_device{}()};

@@ -1,6 +1,7 @@
 #pragma once
 // The public surface of campaign/: JSON campaigns, their expansion into runs, run identity,
-// the workspace on disk (DESIGN.md §6), executors and the tidy table.
+// the workspace on disk (DESIGN.md §6), executors and the tidy table. The project's one atomic
+// file writer is public too, in campaign/atomic_file.hpp.
 
 #include <filesystem>
 #include <optional>

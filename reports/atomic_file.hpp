@@ -1,7 +1,8 @@
 #pragma once
 // Every file of a report is written to a temporary name beside its destination and renamed
 // into place (DESIGN.md §6): a kill at any moment leaves the old file or the new one, never
-// half a file.
+// half a file. A thin adapter over the project's one writer (campaign/atomic_file.hpp, public)
+// that creates a figure tree's directories and throws on an unreadable file.
 
 #include <filesystem>
 #include <string_view>
