@@ -3,7 +3,7 @@
 // run's observables with their error bars and its cost (CPU seconds of the thread that ran it
 // and particle-steps, because wall time on the shared machine is noise), then analyses them.
 //
-//   study --scale small|full --out DIR [--jobs 2] [--plan] [--analyse-only]
+//   study --scale small|full --out DIR [--jobs 2] [--only GROUP] [--plan] [--analyse-only]
 //
 // DIR/runs.csv is appended to as runs finish, and jobs already in it are skipped, so an
 // interrupted study continues where it stopped.
@@ -17,6 +17,7 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -112,7 +113,7 @@ RunRecord run_job(const Job& job) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string scale = "small", out_dir;
+  std::string scale = "small", out_dir, only;
   int workers = 2;
   bool plan_only = false, analyse_only = false;
   for (int a = 1; a < argc; ++a) {
@@ -120,16 +121,25 @@ int main(int argc, char** argv) {
     if (arg == "--scale" && a + 1 < argc) scale = argv[++a];
     else if (arg == "--out" && a + 1 < argc) out_dir = argv[++a];
     else if (arg == "--jobs" && a + 1 < argc) workers = std::max(1, std::atoi(argv[++a]));
+    else if (arg == "--only" && a + 1 < argc) only = argv[++a];
     else if (arg == "--plan") plan_only = true;
     else if (arg == "--analyse-only") analyse_only = true;
     else {
-      std::cerr << "usage: study --scale small|full --out DIR [--jobs 2] [--plan] [--analyse-only]\n";
+      std::cerr << "usage: study --scale small|full --out DIR [--jobs 2] [--only GROUP] [--plan] [--analyse-only]\n";
       return 2;
     }
   }
   Plan plan;
   try {
     plan = make_plan(scale);
+    if (!only.empty()) {
+      // One group's runs only (e.g. re-measuring the threads cost on a changed engine).
+      std::set<std::string> keep;
+      for (const Group& g : plan.groups)
+        if (g.name == only) keep.insert(g.keys.begin(), g.keys.end());
+      if (keep.empty()) throw std::invalid_argument("no group " + only);
+      std::erase_if(plan.jobs, [&](const Job& j) { return !keep.count(j.key); });
+    }
   } catch (const std::exception& ex) {
     std::cerr << "study: " << ex.what() << '\n';
     return 2;
@@ -144,7 +154,7 @@ int main(int argc, char** argv) {
     for (const Group& g : plan.groups) {
       std::map<std::string, double> by_state;
       for (const std::string& key : g.keys)
-        if (!counted[key]) counted[key] = true, by_state[plan.find(key)->state] += plan.find(key)->estimated_cpu_s;
+        if (const Job* j = plan.find(key); j && !counted[key]) counted[key] = true, by_state[j->state] += j->estimated_cpu_s;
       for (const auto& [state, cpu] : by_state) std::fprintf(stderr, "  %-12s %-20s %7.0f CPU s\n", g.name.c_str(), state.c_str(), cpu);
     }
     return 0;
