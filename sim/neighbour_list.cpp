@@ -159,6 +159,9 @@ void finish_build(State& s, BuildScratch& b) {
     list.j.insert(list.j.end(), part.bj.begin(), part.bj.end());
     list.image.insert(list.image.end(), part.bcode.begin(), part.bcode.end());
   }
+  // Capacity left from a longer list (e.g. of the preparation) is memory the run never uses.
+  if (list.i.capacity() > list.i.size() + list.i.size() / 4)
+    list.i.shrink_to_fit(), list.j.shrink_to_fit(), list.image.shrink_to_fit();
   set_pair_ranges(s);
   list.in_contact.assign(list.i.size(), 0);
   if (!b.touching.empty())

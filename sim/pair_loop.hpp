@@ -26,7 +26,7 @@ typedef double v2d __attribute__((vector_size(16), may_alias));
 template <bool Virial, bool Track, bool Shifted>
 void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, const ImageTable& images,
                 std::size_t begin, std::size_t end, double* __restrict fx, double* __restrict fy, PairSums& sums) {
-  const v2d* __restrict xy = reinterpret_cast<const v2d*>(s.xy.data());
+  const char* __restrict xy = reinterpret_cast<const char*>(s.xy.data());
   const double* __restrict vx = s.vx.data();
   const double* __restrict vy = s.vy.data();
   const double* __restrict diameter = s.diameter.data();
@@ -40,12 +40,17 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
   const std::uint8_t stamp = s.list.contact_stamp, previous = static_cast<std::uint8_t>(stamp - 1);
 #pragma GCC unroll 2
   for (std::size_t k = begin; k < end; ++k) {
-    const std::uint32_t i = li[k], j = lj[k];
-    v2d d = xy[i] - xy[j];
+    // Byte offsets of the (x, y) pairs: the hot path keeps only these, and the contact path
+    // shifts them back (the empty asm hides that oi is li[k] << 4, or GCC keeps a copy of
+    // li[k] in a register for the rare contact: three register moves per pair).
+    std::size_t oi = static_cast<std::size_t>(li[k]) << 4, oj = static_cast<std::size_t>(lj[k]) << 4;
+    asm("" : "+r"(oi), "+r"(oj));
+    v2d d = *reinterpret_cast<const v2d*>(xy + oi) - *reinterpret_cast<const v2d*>(xy + oj);
     if constexpr (Shifted) d -= v2d{images.x[code[k]], images.y[code[k]]};
     const v2d d2 = d * d;
-    const double r2 = d2[0] + d2[1];
+    const double r2 = d2[1] + d2[0];  // = d2[0] + d2[1] (IEEE addition commutes): one copy fewer
     if (r2 < cut2[k]) [[unlikely]] {
+      const std::size_t i = oi >> 4, j = oj >> 4;
       const double dx = d[0], dy = d[1];
       const double sigma = 0.5 * (diameter[i] + diameter[j]);  // σ_ij, as range2 was made
       const double dist = std::sqrt(r2);
