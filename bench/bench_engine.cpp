@@ -5,7 +5,7 @@
 // is not what is measured) and sheared 2000 steps before the clock starts; every thread count
 // starts from the same copy of that state.
 //
-//   build-sim/bench/bench_engine                      # the whole table
+//   build-sim/bench/bench_engine --whole-run          # the whole table (+ one whole run)
 //   build-sim/bench/bench_engine --case bi2401 --threads 1 --particle-steps 2e7   # one row
 //
 // Rates are given per CPU second (process CPU time of all threads: what the cores spent) and
@@ -156,14 +156,16 @@ int main(int argc, char** argv) {
   std::vector<int> threads = {1, 2};
   double particle_steps = 4e8;  // ~3 s per row at the target rate
   std::string lammps;           // --write-lammps FILE: the prepared state of the (one) case
+  bool whole = false;           // --whole-run: add one whole run of the first case
   for (int a = 1; a < argc; ++a) {
     const bool more = a + 1 < argc;
     if (!std::strcmp(argv[a], "--case") && more) names.push_back(argv[++a]);
     else if (!std::strcmp(argv[a], "--threads") && more) threads = parse_list(argv[++a]);
     else if (!std::strcmp(argv[a], "--particle-steps") && more) particle_steps = std::atof(argv[++a]);
     else if (!std::strcmp(argv[a], "--write-lammps") && more) lammps = argv[++a];
+    else if (!std::strcmp(argv[a], "--whole-run")) whole = true;
     else {
-      std::fprintf(stderr, "usage: bench_engine [--case NAME]... [--threads 1,2] [--particle-steps 4e8] [--write-lammps FILE]\n"
+      std::fprintf(stderr, "usage: bench_engine [--case NAME]... [--threads 1,2] [--particle-steps 4e8] [--write-lammps FILE] [--whole-run]\n"
                            "cases: bi2401 bi2401d mono2401 bi20000 bi200000\n");
       return 2;
     }
@@ -192,6 +194,15 @@ int main(int argc, char** argv) {
                   speedup, r.pairs, r.steps_per_build, r.Z, r.bytes_per_particle);
       std::fflush(stdout);
     }
+  }
+  if (whole) {
+    // One whole run as `jamflow sim` does it (preparation, transient and sampling, strain
+    // 1 + 2): its own particle_steps_per_s, which counts preparation steps too (wall time).
+    const Case& c = cases[0];
+    Parameters p = params(c, threads.front());
+    p.strain_equil = 1.0, p.strain_sample = 2.0;
+    const double rate = run(p).summary["particle_steps_per_s"].get<double>();
+    std::printf("| whole run %s, strain 1 + 2, preparation incl. | %d | | %.3g | | | | | |\n", c.label, p.threads, rate);
   }
   std::printf("\nload average at end: %s\n", loadavg().c_str());
 }
