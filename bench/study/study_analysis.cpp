@@ -248,6 +248,31 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
     }
     md << line << ' ' << dof << " |\n";
   }
+  // One trajectory in consecutive windows: if the windows scatter like independent seeds do, the
+  // bar is too small because the series is correlated beyond its blocks, not because of seed memory.
+  md << "\n#### one trajectory (seed 1) in consecutive windows (group windows)\n\n"
+        "| state | windows | P* window sd % | P* err/run % | T* window sd % | T* err/run % | T* χ²/dof |\n"
+        "|---|---|---|---|---|---|---|\n";
+  for (const StatePoint& st : plan.states) {
+    std::map<std::string, std::vector<Value>> w;
+    for (const auto& [k, c] : cells)
+      if (c.group == "windows" && c.state == st.name)
+        for (const auto& obs : study_observables) w[obs].push_back(c.runs.front()->obs.at(obs));
+    if (w["T_star"].size() < 2) continue;
+    auto spread = [&](const std::vector<Value>& v, double& mean, double& sd, double& err, double& chi2) {
+      mean = sd = err = chi2 = 0;
+      for (const Value& x : v) mean += x.mean / v.size(), err += x.err * x.err / v.size();
+      for (const Value& x : v) sd += (x.mean - mean) * (x.mean - mean) / (v.size() - 1), chi2 += (x.mean - mean) * (x.mean - mean) / (x.err * x.err) / (v.size() - 1);
+      sd = std::sqrt(sd), err = std::sqrt(err);
+    };
+    double pm, psd, perr, pchi, tm, tsd, terr, tchi;
+    spread(w["P_star"], pm, psd, perr, pchi);
+    spread(w["T_star"], tm, tsd, terr, tchi);
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "| %s | %zu | %.2f | %.2f | %.2f | %.2f | %.1f |\n", st.name.c_str(), w["T_star"].size(),
+                  100 * psd / pm, 100 * perr / pm, 100 * tsd / tm, 100 * terr / tm, tchi);
+    md << buf;
+  }
   pareto.close();
   void write_pareto_front(const std::filesystem::path&);
   write_pareto_front(dir / "pareto.csv");

@@ -35,16 +35,23 @@ struct Scale {
   double stiff_equil, stiff_sample;
   int stiff_seeds;
   std::vector<std::string> stiff_states;
+  /// One trajectory (seed 1) cut into consecutive windows of `window_sample`: the runs replay it
+  /// with growing strain_equil, so their scatter is the trajectory's own, free of seed memory.
+  std::vector<double> window_starts;
+  double window_sample;
+  std::vector<std::string> window_states;
 };
 
 Scale scale_named(const std::string& name) {
   if (name == "small")
     return {256, 0.5, 1.0, 2, {{128, 2}, {256, 2}, {512, 2}}, {0, 0.5}, 1.0, 2, {0.5, 1.0}, 3,
-            {0.2, 0.4}, 0.5, 1, 1024, 0.2, 0.5, 0.05, 4, 2, 128, 0.2, 0.3, 1, {"bi_phi0.80_e0.9"}};
+            {0.2, 0.4}, 0.5, 1, 1024, 0.2, 0.5, 0.05, 4, 2, 128, 0.2, 0.3, 1, {"bi_phi0.80_e0.9"},
+            {0.5, 1.5}, 1.0, {"mono_phi0.50_e0.99"}};
   if (name == "full")
     return {2401, 2.0, 8.0, 3, {{256, 8}, {1024, 4}, {2401, 3}, {8000, 2}, {20000, 1}},
             {0, 0.5, 1, 2, 4}, 4.0, 3, {0.5, 1, 2, 4, 8}, 6, {0.1, 0.2, 0.3, 0.5}, 4.0, 2,
-            20000, 1.0, 2.0, 0.01, 16.0, 6, 512, 1.0, 2.0, 2, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"}};
+            20000, 1.0, 2.0, 0.01, 16.0, 6, 512, 1.0, 2.0, 2, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"},
+            {2, 10, 18, 26, 34, 42}, 8.0, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"}};
   throw std::invalid_argument("scale must be small or full, not " + name);
 }
 
@@ -118,6 +125,7 @@ Plan make_plan(const std::string& scale) {
   // The adaptive runs' bias is against the longest fixed sampling of the same base.
   Group adaptive{"adaptive", "target_rel_error", "sampling", sc.samples.back(), {}};
   Group stiff{"stiff_dt", "dt", "", 0.02, {}};
+  Group windows{"windows", "strain_equil", "", sc.window_starts.back(), {}};
   for (const StatePoint& s : state_points) {
     for (int seed = 1; seed <= sc.seeds; ++seed) {
       for (const double v : {0.02, 0.05, 0.1, 0.2, 0.3, 0.4}) {
@@ -186,8 +194,15 @@ Plan make_plan(const std::string& scale) {
           p["strain_sample"] = sc.stiff_sample;
           b.add(stiff, s, p);
         }
+    if (std::find(sc.window_states.begin(), sc.window_states.end(), s.name) != sc.window_states.end())
+      for (const double v : sc.window_starts) {
+        auto p = base_params(sc, 1);
+        p["strain_equil"] = v;
+        p["strain_sample"] = sc.window_sample;
+        b.add(windows, s, p);
+      }
   }
-  b.plan.groups = {dt, dt_discrete, N, transient, sampling, skin, threads, adaptive, stiff};
+  b.plan.groups = {dt, dt_discrete, N, transient, sampling, skin, threads, adaptive, stiff, windows};
   // Longest first, so two workers finish together.
   std::stable_sort(b.plan.jobs.begin(), b.plan.jobs.end(),
                    [](const Job& a, const Job& c) { return a.estimated_cpu_s > c.estimated_cpu_s; });
