@@ -56,7 +56,8 @@ class SlurmCluster : public ::testing::Environment {
     if (!std::getenv("SLURM_CONF")) g_skip_reason = "the SLURM recipe printed no SLURM_CONF";
   }
   void TearDown() override {
-    if (!g_slurm_dir.empty() && g_skip_reason.empty())
+    // Also after a failed start: its daemons that did start (munged) must not outlive the test.
+    if (!g_slurm_dir.empty())
       run_command("SLURM_CI_DIR=" + g_slurm_dir + " SLURM_CI_CTLD_PORT=16917 SLURM_CI_SLURMD_PORT=16918 bash " +
                   slurm_script() + " down");
     if (lock_fd_ >= 0) ::close(lock_fd_);
