@@ -341,7 +341,8 @@ WorkspaceSnapshot snapshot_workspace(const fs::path& ws) {
       std::string text = index_header_line(header) + "\n";
       text.reserve(storage->index.file.text().size() + 256);
       for (std::size_t i = 0; i < lines.size(); ++i) {
-        text += rewritten[i] ? index_line(*rewritten[i]) : std::string(lines[i]);
+        if (rewritten[i]) text += index_line(*rewritten[i]);
+        else text.append(lines[i]);  // unchanged: its bytes as they were, no copy per line
         text += '\n';
       }
       write_index(ws, text);
