@@ -161,7 +161,8 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
                       s.err_run, rel_run, s.sd / std::abs(s.mean), b.rel, b.rel_err, t.rel, t.rel_err, total, s.chi2, s.n - 1, c.cpu_s,
                       c.particle_steps, c.strain_sampled);
         knobs << line;
-        if (std::isfinite(total) && g.name != "threads" && g.name != "stiff_dt" && g.name != "adaptive")
+        if (std::isfinite(total) && g.name != "threads" && g.name != "stiff_dt" && g.name != "adaptive" &&
+            g.name != "windows")
           pareto << c.state << ',' << obs << ',' << g.name << ',' << c.value << ',' << c.cpu_s << ','
                  << c.particle_steps << ',' << total << ",0\n";
       }
