@@ -115,18 +115,26 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
   {
 #pragma omp for schedule(static, 1)
     for (int c = 0; c < chunks; ++c) drift[c] = kick_drift(s, dt, n * c / chunks, n * (c + 1) / chunks);
+    // Barriers cost microseconds on these VMs, so a step has only the ones it needs: after the
+    // drift, after the box update (+ the build's own when it rebuilds), after the pairs, and
+    // the region's end.
 #pragma omp single
-    rebuild = advance_box(s, dt, *std::max_element(drift.begin(), drift.end()));
-    if (rebuild) build_neighbour_list_in_team(s, scratch);
+    {
+      rebuild = advance_box(s, dt, *std::max_element(drift.begin(), drift.end()));
+      if (!rebuild) before_forces(s, false, track);
+    }
+    if (rebuild) {  // the same branch on every thread: `rebuild` was set before the barrier
+      build_neighbour_list_in_team(s, scratch);
 #pragma omp single
-    before_forces(s, rebuild, track);
+      before_forces(s, true, track);
+    }
 #pragma omp for schedule(static, 1)
     for (int c = 0; c < chunks; ++c) {
       double* bx = c == 0 ? s.fx.data() : s.thread_fx.data() + (c - 1) * N;
       double* by = c == 0 ? s.fy.data() : s.thread_fy.data() + (c - 1) * N;
       part[c] = pair_forces_chunk(s, law.zeta, virial, track, c, chunks, bx, by);
     }
-#pragma omp for schedule(static, 1)
+#pragma omp for schedule(static, 1) nowait
     for (int c = 0; c < chunks; ++c) reduce_kick(s, dt, chunks, n * c / chunks, n * (c + 1) / chunks);
   }
   PairSums sums = part[0];
