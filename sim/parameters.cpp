@@ -10,6 +10,7 @@
 #include "sim/contact_law.hpp"
 #include "sim/engine.hpp"
 #include "sim/measure.hpp"
+#include "sim/restitution_calibration.hpp"
 
 namespace jamflow::sim {
 namespace {
@@ -160,6 +161,18 @@ void validate_together(const Parameters& p) {
   if (p.dt >= t_c / 5)
     throw ParameterError("dt", fmt::format("{}", p.dt),
                          fmt::format("time step must be below t_c/5 = {:.4g} (t_c = {:.4g} at e = {})", t_c / 5, t_c, p.e));
+  // Without calibration, for e → 1 the first-order dissipation error of the step exceeds
+  // 1 − e (restitution_vs_dt: ē = 1.00012 at e = 0.9999, Δt = 0.3): such a run heats where it
+  // should dissipate, and its T* means nothing. Refused rather than warned: nothing of it is usable.
+  if (p.restitution_calibration == "none" && p.e < 1) {
+    const double mean_e = uncalibrated_mean_restitution(p.e, p.dt);
+    if (mean_e >= 1)
+      throw ParameterError("dt", fmt::format("{}", p.dt),
+                           fmt::format("at e = {} and dt = {} the step's restitution averaged over contact start "
+                                       "phases is {:.7f} >= 1 (collisions gain energy on average); lower dt or "
+                                       "set restitution_calibration \"discrete\"",
+                                       p.e, p.dt, mean_e));
+  }
   if (p.target_rel_error > 0 && p.strain_max < p.strain_sample)
     throw ParameterError("strain_max", fmt::format("{}", p.strain_max),
                          fmt::format("strain cap must be >= strain_sample = {}", p.strain_sample));

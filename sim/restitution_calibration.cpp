@@ -1,5 +1,7 @@
 #include "sim/restitution_calibration.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <mutex>
 #include <utility>
@@ -54,15 +56,47 @@ double calibrated_damping(double e, double dt) {
   static std::map<std::pair<double, double>, double> cache;
   std::lock_guard lock(mutex);
   if (auto it = cache.find({e, dt}); it != cache.end()) return it->second;
-  // The discrete restitution falls monotonically with ζ.
-  double lo = 0, hi = std::min(1.4, 2 * damping_from_restitution(e) + 0.1);
-  for (int it = 0; it < 60 && hi - lo > 1e-13; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (phase_averaged_collision(mid, dt).restitution > e ? lo : hi) = mid;
+  // The discrete restitution falls monotonically with ζ: g(ζ) = ē(ζ) − e has one root in the
+  // bracket. Illinois regula falsi (Dowell & Jarratt 1971) needs ~10 quadratures where
+  // bisection to 1e-13 needed ~45. Tolerance 1e-12 in ē: 1e-8 of 1 − e at e = 0.9999.
+  auto g = [&](double zeta) { return phase_averaged_collision(zeta, dt).restitution - e; };
+  // Bracket by doubling from the continuous-formula ζ, never near critical damping (ζ → √2,
+  // where a collision barely ends and one quadrature costs minutes): ē(0) > e always.
+  double lo = 0, g_lo = g(0), hi = damping_from_restitution(e), g_hi = g(hi);
+  while (g_hi > 0 && hi < 1.0) {
+    lo = hi, g_lo = g_hi;
+    hi = std::min(2 * hi, 1.0);
+    g_hi = g(hi);
   }
-  const double zeta = 0.5 * (lo + hi);
+  double zeta = hi;
+  int side = 0;
+  for (int it = 0; it < 100 && g_hi < 0 && hi - lo > 1e-15; ++it) {
+    zeta = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+    if (!(zeta > lo && zeta < hi)) zeta = 0.5 * (lo + hi);
+    const double gz = g(zeta);
+    if (std::abs(gz) <= 1e-12) break;
+    if (gz > 0) {
+      lo = zeta, g_lo = gz;
+      if (side == -1) g_hi *= 0.5;
+      side = -1;
+    } else {
+      hi = zeta, g_hi = gz;
+      if (side == 1) g_lo *= 0.5;
+      side = 1;
+    }
+  }
   cache[{e, dt}] = zeta;
   return zeta;
+}
+
+double uncalibrated_mean_restitution(double e, double dt) {
+  static std::mutex mutex;
+  static std::map<std::pair<double, double>, double> cache;
+  std::lock_guard lock(mutex);
+  if (auto it = cache.find({e, dt}); it != cache.end()) return it->second;
+  const double mean = phase_averaged_collision(damping_from_restitution(e), dt).restitution;
+  cache[{e, dt}] = mean;
+  return mean;
 }
 
 }  // namespace jamflow::sim

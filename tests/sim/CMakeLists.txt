@@ -13,3 +13,5 @@ jamflow_test(test_sim_near_rigid SOURCES test_near_rigid_limit.cpp LIBS jamflow_
 # The τ_c* = 1.11e-4 case needs ten times the steps per strain (1.4e9 particle-steps), but at
 # φ = 0.3 the engine does ~2.9e8 per CPU second: ~5 s of CPU, so it stays in CI.
 jamflow_test(test_sim_near_rigid_stiff SOURCES test_near_rigid_limit_long.cpp LIBS jamflow_sim LABELS sim TIMEOUT 600)
+# The discrete restitution calibration for e → 1 and the refusal of runs that gain energy.
+jamflow_test(test_sim_restitution_calibration SOURCES test_restitution_calibration.cpp LIBS jamflow_sim LABELS sim)
