@@ -1,4 +1,6 @@
-// Flyvbjerg & Petersen, J. Chem. Phys. 91, 461 (1989): blocking transformation of a series.
+// Flyvbjerg & Petersen, J. Chem. Phys. 91, 461 (1989): blocking transformation of a series;
+// the optimal block of Wolff, Comput. Phys. Commun. 156, 143 (2004), eq. 47, and Lee et al.,
+// Phys. Rev. E 83, 066706 (2011), eq. 14 (as in pyblock's find_optimal_block).
 
 #include "sim/block_average.hpp"
 
@@ -7,6 +9,44 @@
 #include <limits>
 
 namespace jamflow::sim {
+namespace {
+
+struct Level {
+  double err;       ///< sqrt(Σ (b − mean)² / (m (m − 1))) over the m block means b
+  long long blocks;
+};
+
+/// The blocking curve: level k has blocks of 2^k entries (a trailing odd entry is dropped).
+std::vector<Level> blocking_curve(const std::vector<double>& values, double mean) {
+  std::vector<Level> curve;
+  std::vector<double> x = values;
+  while (x.size() >= 2) {
+    const std::size_t n = x.size();
+    double c = 0;
+    for (double v : x) c += (v - mean) * (v - mean);
+    curve.push_back({std::sqrt(c / (static_cast<double>(n) * static_cast<double>(n - 1))), static_cast<long long>(n)});
+    for (std::size_t k = 0; k < n / 2; ++k) x[k] = 0.5 * (x[2 * k] + x[2 * k + 1]);
+    x.resize(n / 2);
+  }
+  return curve;
+}
+
+/// Relative standard deviation of a level's error estimate (m blocks, Gaussian block means).
+double relative_uncertainty(long long blocks) { return 1.0 / std::sqrt(2.0 * static_cast<double>(blocks - 1)); }
+
+/// A level's squared error corrected for the mean-subtraction bias. For blocks longer than the
+/// correlation time, E[err_m²] ≈ V (1 − (m + 1) τ_int / n) (block means correlate with the
+/// overall mean), and 2 τ_int = V / err_1² (err_1 the naive error of level 0). Solving the
+/// quadratic a V² − V + err_m² = 0, a = (m + 1) / (2 n err_1²), on the branch that tends to
+/// err_m² for short correlations; with no real root the vertex 1/(2a) is the bound.
+double bias_corrected_variance(const Level& l, double naive_err, double n) {
+  const double a = static_cast<double>(l.blocks + 1) / (2 * n * naive_err * naive_err);
+  const double disc = 1 - 4 * a * l.err * l.err;
+  const double v = disc > 0 ? (1 - std::sqrt(disc)) / (2 * a) : 1 / (2 * a);
+  return std::max(v, l.err * l.err);  // beyond the vertex the model says nothing: never below the raw
+}
+
+}  // namespace
 
 void Series::add(double v) {
   pending += v;
@@ -25,6 +65,7 @@ MeanError blocking_error(const std::vector<double>& values) {
   const std::size_t n0 = values.size();
   if (n0 == 0) {
     r.mean = r.err = std::numeric_limits<double>::quiet_NaN();
+    r.converged = false;
     return r;
   }
   double sum = 0;
@@ -32,27 +73,45 @@ MeanError blocking_error(const std::vector<double>& values) {
   r.mean = sum / static_cast<double>(n0);
   if (n0 < 2) {
     r.err = std::numeric_limits<double>::quiet_NaN();
+    r.converged = false;
     return r;
   }
-  std::vector<double> x = values;
-  double best = -1;
-  int level = 0;
-  for (int lv = 0; x.size() >= 2; ++lv) {
-    const std::size_t n = x.size();
-    double c0 = 0;
-    for (double v : x) c0 += (v - r.mean) * (v - r.mean);
-    c0 /= static_cast<double>(n);
-    const double err = std::sqrt(c0 / static_cast<double>(n - 1));
-    if (lv == 0 || (n >= 32 && err > best)) {
-      best = err;
-      level = lv;
+  const std::vector<Level> curve = blocking_curve(values, r.mean);
+  const double naive = curve[0].err, n = static_cast<double>(n0);
+  if (naive == 0) return r;  // a constant series: the mean is exact
+  const int levels = static_cast<int>(curve.size());
+
+  // Optimal level (Lee et al.): B³ > 2 n (err_B / err_1)⁴, where (err_B / err_1)² estimates
+  // 2 τ_int; it balances the bias ~τ/B of short blocks against the noise ~sqrt(B/n) of few.
+  int opt = -1;
+  for (int k = 0; k < levels && curve[k].blocks >= plateau_min_blocks; ++k) {
+    const double ratio = curve[k].err / naive;
+    if (std::pow(2.0, 3.0 * k) > 2 * n * ratio * ratio * ratio * ratio) {
+      opt = k;
+      break;
     }
-    if (n < 64) break;  // the next level would have fewer than 32 blocks
-    for (std::size_t k = 0; k < n / 2; ++k) x[k] = 0.5 * (x[2 * k] + x[2 * k + 1]);
-    x.resize(n / 2);
   }
-  r.err = best;
-  r.level = level;
+  // The plateau test (Flyvbjerg–Petersen): later levels must agree within their own noise.
+  bool plateau = opt >= 0;
+  for (int k = opt + 1; plateau && k < levels && curve[k].blocks >= plateau_check_blocks; ++k)
+    if (curve[k].err > curve[opt].err * (1 + 3 * relative_uncertainty(curve[k].blocks))) plateau = false;
+  if (plateau) {
+    r.level = opt;
+    r.err = curve[opt].err;
+    for (int k = opt + 1; k < levels && curve[k].blocks >= plateau_err_blocks; ++k)
+      if (curve[k].err > r.err) r.err = curve[k].err, r.level = k;
+    return r;
+  }
+  // Not converged: the correlation time is not small against the series. A conservative error
+  // from the long blocks, each corrected for the mean-subtraction bias, the largest taken.
+  r.converged = false;
+  r.err = naive;
+  r.level = 0;
+  for (int k = 0; k < levels && curve[k].blocks >= fallback_min_blocks; ++k) {
+    const double e = std::sqrt(bias_corrected_variance(curve[k], naive, n));
+    if (e > r.err) r.err = e, r.level = k;
+  }
+  r.inflation = r.err / curve[r.level].err;
   return r;
 }
 
@@ -95,6 +154,37 @@ MeanError blocked_jackknife(const std::vector<const std::vector<double>*>& serie
   double var = 0;
   for (double v : est) var += (v - mean_est) * (v - mean_est);
   r.err = std::sqrt(var * static_cast<double>(nb - 1) / static_cast<double>(nb));
+  return r;
+}
+
+MeanError ratio_error(const std::vector<const std::vector<double>*>& series,
+                      const std::function<double(const std::vector<double>&)>& f) {
+  const std::size_t m = series.size(), n = series.empty() ? 0 : series[0]->size();
+  if (n < 2) return blocked_jackknife(series, 0, f);
+  std::vector<double> means(m, 0.0);
+  for (std::size_t a = 0; a < m; ++a) {
+    for (double v : *series[a]) means[a] += v;
+    means[a] /= static_cast<double>(n);
+  }
+  // Gradient of f at the means by central differences (relative step: the series' scales
+  // differ by orders of magnitude, T ~ 1e-6 against P ~ 1e-5).
+  std::vector<double> grad(m), arg = means;
+  for (std::size_t a = 0; a < m; ++a) {
+    const double h = 1e-6 * (means[a] != 0 ? std::abs(means[a]) : 1.0);
+    arg[a] = means[a] + h;
+    const double up = f(arg);
+    arg[a] = means[a] - h;
+    grad[a] = (up - f(arg)) / (2 * h);
+    arg[a] = means[a];
+  }
+  std::vector<double> z(n, 0.0);
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t t = 0; t < n; ++t) z[t] += grad[a] * ((*series[a])[t] - means[a]);
+  const MeanError lin = blocking_error(z);
+  MeanError r = blocked_jackknife(series, lin.level, f);
+  r.err *= lin.inflation;
+  r.converged = lin.converged;
+  r.inflation = lin.inflation;
   return r;
 }
 

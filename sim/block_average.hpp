@@ -1,6 +1,7 @@
 #pragma once
-// Errors of correlated time series: Flyvbjerg–Petersen blocking for a mean, and a blocked
-// jackknife for ratios of means (P* = ⟨P⟩/(n⟨T⟩) − 1 and friends, DESIGN.md §2).
+// Errors of correlated time series: Flyvbjerg–Petersen blocking for a mean, with a plateau
+// test that says when the blocking curve has not converged (and then a conservative error),
+// and a blocked jackknife for ratios of means (P* = ⟨P⟩/(n⟨T⟩) − 1 and friends, DESIGN.md §2).
 
 #include <cstddef>
 #include <functional>
@@ -25,17 +26,35 @@ struct Series {
 struct MeanError {
   double mean = 0;
   double err = 0;
-  int level = 0;  ///< blocking level used: blocks of 2^level entries
+  int level = 0;           ///< blocking level the error comes from: blocks of 2^level entries
+  bool converged = true;   ///< the blocking curve reached a plateau (see blocking_error)
+  double inflation = 1;    ///< err / (the plain blocking error at `level`), ≥ 1 when unconverged
 };
 
-/// Mean and Flyvbjerg–Petersen error: the series is blocked pairwise repeatedly; the error
-/// taken is the largest of the levels that still have at least 32 blocks (the plateau for a
-/// converged run, conservative otherwise). Fewer than 32 entries: the naive error.
+/// Blocking parameters (Flyvbjerg & Petersen 1989; Lee et al., PRE 83, 066706 (2011)).
+inline constexpr long long plateau_min_blocks = 32;  ///< blocks the optimal level must keep
+inline constexpr long long plateau_err_blocks = 32;  ///< levels pooled into the converged error
+inline constexpr long long plateau_check_blocks = 8; ///< levels that must not rise above it
+inline constexpr long long fallback_min_blocks = 4;  ///< levels used when not converged
+
+/// Mean and blocking error. The series is blocked pairwise repeatedly; the optimal level is the
+/// first whose block size B satisfies Lee et al.'s B³ > 2 n (err_B/err_1)⁴ and that still has
+/// ≥ 32 blocks, and the curve must not rise significantly (3σ of each level's own uncertainty)
+/// at the later levels with ≥ 8 blocks. Converged: the largest error among the levels from the
+/// optimal one on with ≥ 32 blocks. Otherwise `converged` is false and the error is the largest,
+/// over levels with ≥ 4 blocks, of that level's error corrected for the mean-subtraction bias
+/// (block means correlated with the overall mean), see block_average.cpp.
 MeanError blocking_error(const std::vector<double>& values);
 
 /// f(means of the series) with a jackknife error over blocks of 2^level entries
 /// (delete-one-block estimates; all series have the same length).
 MeanError blocked_jackknife(const std::vector<const std::vector<double>*>& series, int level,
                             const std::function<double(const std::vector<double>&)>& f);
+
+/// f(means) with its error: the level, plateau flag and inflation come from blocking_error of
+/// the linearised series Σ_a ∂f/∂m_a (x_a − m_a) (the delta method); the error is the blocked
+/// jackknife at that level times that inflation.
+MeanError ratio_error(const std::vector<const std::vector<double>*>& series,
+                      const std::function<double(const std::vector<double>&)>& f);
 
 }  // namespace jamflow::sim

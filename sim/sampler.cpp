@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "sim/lees_edwards_box.hpp"
 #include "sim/preparation.hpp"
@@ -11,7 +12,18 @@ namespace {
 
 nlohmann::json value(const MeanError& m) { return {{"mean", m.mean}, {"err", m.err}}; }
 
-int level_of(const Series& s) { return blocking_error(s.values).level; }
+/// `name` as {"mean", "err"} plus the top-level flag `<name>_err_converged` (false: the blocking
+/// curve had no plateau, the error is a conservative estimate and the run is too short for it).
+void put(nlohmann::json& j, const std::string& name, const MeanError& m) {
+  j[name] = value(m);
+  j[name + "_err_converged"] = m.converged;
+}
+
+MeanError scaled(MeanError m, double factor) {
+  m.mean *= factor;
+  m.err *= factor;
+  return m;
+}
 
 }  // namespace
 
@@ -85,38 +97,33 @@ nlohmann::json Sampler::observables(const Parameters& p, const Derived& d, doubl
   nlohmann::json j = nlohmann::json::object();
   const double n = p.N / V, g = d.gamma_dot, s0 = mean_free_path_scale(p, d);
   if (flags.stress && !P.values.empty()) {
-    const int lv = std::max({level_of(P), level_of(S), level_of(T)});
-    const MeanError pe = blocking_error(P.values), se = blocking_error(S.values);
-    j["pressure"] = value(pe);
-    j["shear_stress"] = value(se);
-    j["viscosity"] = value({se.mean / g, se.err / g, se.level});
-    // Ratios of means with blocked-jackknife errors (DESIGN.md §2).
-    j["P_star"] = value(blocked_jackknife({&P.values, &T.values}, lv,
-                                          [&](const std::vector<double>& m) { return m[0] / (n * m[1]) - 1; }));
+    const MeanError se = blocking_error(S.values);
+    put(j, "pressure", blocking_error(P.values));
+    put(j, "shear_stress", se);
+    put(j, "viscosity", scaled(se, 1 / g));
+    // Ratios of means with blocked-jackknife errors (DESIGN.md §2), the level and the plateau
+    // test from the linearised series of each ratio (ratio_error).
+    put(j, "P_star", ratio_error({&P.values, &T.values}, [&](const std::vector<double>& m) { return m[0] / (n * m[1]) - 1; }));
     const double rho = n / p.phi;  // material density ρ = n m / φ
-    j["eta_star"] = value(blocked_jackknife({&S.values, &T.values}, lv, [&](const std::vector<double>& m) {
-      return (m[0] / g) / (rho * std::sqrt(2 * m[1]) * s0 / 2);
-    }));
-    j["omega"] = value(blocked_jackknife({&S.values, &T.values}, lv,
-                                         [&](const std::vector<double>& m) { return g * m[0] / (n * m[1]); }));
-    j["tau_omega_star"] = value(blocked_jackknife({&S.values, &T.values}, lv,
-                                                  [&](const std::vector<double>& m) { return n * m[1] / m[0]; }));
-    j["tau_c_omega_star"] = value(blocked_jackknife(
-        {&S.values, &T.values}, lv, [&](const std::vector<double>& m) { return d.t_c * g * m[0] / (n * m[1]); }));
+    put(j, "eta_star", ratio_error({&S.values, &T.values}, [&](const std::vector<double>& m) {
+          return (m[0] / g) / (rho * std::sqrt(2 * m[1]) * s0 / 2);
+        }));
+    put(j, "omega", ratio_error({&S.values, &T.values}, [&](const std::vector<double>& m) { return g * m[0] / (n * m[1]); }));
+    put(j, "tau_omega_star", ratio_error({&S.values, &T.values}, [&](const std::vector<double>& m) { return n * m[1] / m[0]; }));
+    put(j, "tau_c_omega_star",
+        ratio_error({&S.values, &T.values}, [&](const std::vector<double>& m) { return d.t_c * g * m[0] / (n * m[1]); }));
   }
   if (flags.temperature && !T.values.empty()) {
     const MeanError te = blocking_error(T.values);
-    const double scale = (1 - p.e * p.e) / (g * g * s0 * s0);
-    j["T"] = value(te);
-    j["T_star"] = value({te.mean * scale, te.err * scale, te.level});
+    put(j, "T", te);
+    put(j, "T_star", scaled(te, (1 - p.e * p.e) / (g * g * s0 * s0)));
   }
-  if (flags.contacts && !Z.values.empty()) j["Z"] = value(blocking_error(Z.values));
+  if (flags.contacts && !Z.values.empty()) put(j, "Z", blocking_error(Z.values));
   if (flags.collisions && !rate.values.empty()) {
     const MeanError re = blocking_error(rate.values);
-    j["collision_rate"] = value(re);
-    j["tau_E_star"] = value(blocked_jackknife({&rate.values}, re.level,
-                                              [&](const std::vector<double>& m) { return g / m[0]; }));
-    j["tau_cE_star"] = value({re.mean * d.t_c, re.err * d.t_c, re.level});
+    put(j, "collision_rate", re);
+    put(j, "tau_E_star", ratio_error({&rate.values}, [&](const std::vector<double>& m) { return g / m[0]; }));
+    put(j, "tau_cE_star", scaled(re, d.t_c));
   }
   return j;
 }
@@ -126,6 +133,8 @@ double Sampler::worst_relative_error(const Parameters& p, const Derived& d, doub
   double worst = 0;
   for (const char* key : {"P_star", "eta_star", "T", "Z", "collision_rate"}) {
     if (!j.contains(key)) continue;
+    // An error without a plateau is not an error to stop on (the run is too short to know it).
+    if (!j[std::string(key) + "_err_converged"].get<bool>()) return std::numeric_limits<double>::infinity();
     const double m = j[key]["mean"].get<double>(), e = j[key]["err"].is_number() ? j[key]["err"].get<double>() : NAN;
     if (!std::isfinite(e) || m == 0) return std::numeric_limits<double>::infinity();
     worst = std::max(worst, std::abs(e / m));
@@ -137,9 +146,8 @@ VelocityProfile Sampler::profile(double L) const {
   VelocityProfile v;
   for (int b = 0; b < static_cast<int>(profile_sum.size()); ++b) {
     v.y.push_back(((b + 0.5) / profile_bins - 0.5) * L);
-    const int lv = std::max(level_of(profile_sum[b]), level_of(profile_count[b]));
-    const MeanError u = blocked_jackknife({&profile_sum[b].values, &profile_count[b].values}, lv,
-                                          [](const std::vector<double>& m) { return m[1] > 0 ? m[0] / m[1] : 0.0; });
+    const MeanError u = ratio_error({&profile_sum[b].values, &profile_count[b].values},
+                                    [](const std::vector<double>& m) { return m[1] > 0 ? m[0] / m[1] : 0.0; });
     v.u.push_back(u.mean);
     v.u_err.push_back(u.err);
   }

@@ -15,3 +15,7 @@ jamflow_test(test_sim_near_rigid SOURCES test_near_rigid_limit.cpp LIBS jamflow_
 jamflow_test(test_sim_near_rigid_stiff SOURCES test_near_rigid_limit_long.cpp LIBS jamflow_sim LABELS sim TIMEOUT 600)
 # The discrete restitution calibration for e → 1 and the refusal of runs that gain energy.
 jamflow_test(test_sim_restitution_calibration SOURCES test_restitution_calibration.cpp LIBS jamflow_sim LABELS sim)
+# The blocking error's plateau flag and conservative error (AR(1) series of known τ_int), and
+# the engine's `<obs>_err_converged` flags with the adaptive stop that refuses to stop on them.
+jamflow_test(test_sim_blocking_plateau SOURCES test_blocking_plateau.cpp LIBS jamflow_sim GSL::gsl LABELS sim)
+jamflow_test(test_sim_error_flags SOURCES test_error_flags.cpp LIBS jamflow_sim LABELS sim)
