@@ -1,7 +1,8 @@
 // Finite-Δt restitution (issue 7): the discrete restitution and contact time of a head-on
 // binary collision run through the engine's own velocity-Verlet step, for each requested e
 // and Δt, with restitution_calibration "none" (ζ from the continuous formula) and "discrete"
-// (ζ re-tuned so that the 32-phase mean equals e). The mean is over many contact start phases
+// (ζ re-tuned so that the calibration's 2048-phase mean equals e; 32 phases before the fix of
+// engine finding 2). The mean is over many contact start phases
 // within a step; min/max/std show how much one collision depends on where it starts.
 //
 //   restitution_vs_dt [--phases 1024] > restitution_vs_dt.csv
@@ -72,8 +73,8 @@ int main(int argc, char** argv) {
         // t_c is the nominal contact time the engine uses for γ̇ in both cases.
         const double t_c = contact_time(damping_from_restitution(e));
         const PhaseStatistics s = over_phases(zeta, dt, phases);
-        // The 32-phase mean is the quadrature the calibration bisects on: its difference from
-        // the many-phase mean is the calibration's residual error.
+        // The 32-phase mean is the quadrature the calibration used to bisect on (before the fix
+        // of engine finding 2): kept to show how far 32 phases are from the many-phase mean.
         const double e_mean_32 = phase_averaged_collision(zeta, dt, 32).restitution;
         // 1 − e and 1 − e² are what set the dissipation (T* ∝ 1/(1 − e²)): their relative
         // errors are the meaningful measure for e → 1, where e itself barely moves.

@@ -23,6 +23,7 @@ struct RunRecord {
   double cpu_s = 0, wall_s = 0, particle_steps = 0, strain_sampled = 0, worst_rel_error = 0;
   long long steps = 0;
   std::map<std::string, Value> obs;  ///< P_star, eta_star, T_star, T, Z, collision_rate
+  std::string unconverged;           ///< observables flagged `_err_converged: false`, ';'-joined
 };
 
 /// Observables of the study and, for the adaptive comparison, those of the engine's stop rule.

@@ -43,6 +43,8 @@ double process_cpu_s() {
 
 const char* header =
     "key,state,status,engine_version,cpu_s,wall_s,particle_steps,steps,strain_sampled,worst_rel_error";
+// After the observables: the recorded observables whose error had no plateau
+// (`<obs>_err_converged: false`), joined by ';' (engine revision 3 on; absent before).
 
 std::string csv_line(const RunRecord& r) {
   std::ostringstream o;
@@ -54,6 +56,7 @@ std::string csv_line(const RunRecord& r) {
     const Value v = it == r.obs.end() ? Value{NAN, NAN} : it->second;
     o << ',' << v.mean << ',' << v.err;
   }
+  o << ',' << r.unconverged;
   return o.str();
 }
 
@@ -66,11 +69,13 @@ std::map<std::string, RunRecord> read_runs(const std::filesystem::path& file) {
     std::vector<std::string> f;
     std::stringstream ss(line);
     for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
-    if (f.size() != 10 + 2 * recorded_observables.size()) continue;  // a line cut by a kill
+    const std::size_t cells = 10 + 2 * recorded_observables.size();
+    if (f.size() != cells && f.size() != cells + 1) continue;  // a line cut by a kill
     RunRecord r{f[0], f[1], f[2], f[3], std::stod(f[4]), std::stod(f[5]), std::stod(f[6]),
-                std::stod(f[8]), std::stod(f[9]), std::stoll(f[7]), {}};
+                std::stod(f[8]), std::stod(f[9]), std::stoll(f[7]), {}, {}};
     for (std::size_t k = 0; k < recorded_observables.size(); ++k)
       r.obs[recorded_observables[k]] = {std::stod(f[10 + 2 * k]), std::stod(f[11 + 2 * k])};
+    if (f.size() > cells) r.unconverged = f[cells];
     runs[r.key] = r;
   }
   return runs;
@@ -105,7 +110,10 @@ RunRecord run_job(const Job& job) {
   r.steps = s.value("steps", 0LL);
   r.strain_sampled = s.value("strain_sampled", 0.0);
   for (const auto& name : recorded_observables)
-    if (s.contains(name)) r.obs[name] = {s[name]["mean"].get<double>(), s[name]["err"].get<double>()};
+    if (s.contains(name)) {
+      r.obs[name] = {s[name]["mean"].get<double>(), s[name]["err"].get<double>()};
+      if (!s.value(name + "_err_converged", true)) r.unconverged += (r.unconverged.empty() ? "" : ";") + name;
+    }
   r.worst_rel_error = worst_relative_error(r);
   return r;
 }
@@ -176,7 +184,7 @@ int main(int argc, char** argv) {
     if (fresh) {
       csv << header;
       for (const auto& name : recorded_observables) csv << ',' << name << ',' << name << "_err";
-      csv << '\n' << std::flush;
+      csv << ",unconverged\n" << std::flush;
     }
     std::mutex mutex;
     std::atomic<std::size_t> next{0};
