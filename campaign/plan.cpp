@@ -16,9 +16,11 @@ namespace jamflow::campaign {
 
 namespace {
 
-// Used when the workspace has no done run to measure the engine speed from: about what the
-// engine does on one core for N of a few hundred (see bench/); the output says it is assumed.
-constexpr double assumed_speed = 1e7;
+// Used when the workspace has no done run to measure the engine speed from; the output says
+// it is assumed. Measured on one core of the CI machine class (README, "Speed", "Scales"):
+// whole quick-scale runs (N = 128-512, preparation included) 1.0e8 particle-steps per CPU
+// second; sheared steps 1.5e8 at phi = 0.80 but 4.4e7 at phi = 0.84 (contacts), so 8e7.
+constexpr double assumed_speed = 8e7;
 
 /// Sheared steps of a run: (strain_equil + strain) / (γ̇ Δt); the preparation is not counted.
 std::pair<double, double> sheared_steps(const nlohmann::json& params) {
