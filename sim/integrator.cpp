@@ -6,6 +6,13 @@
 #include "sim/lees_edwards_box.hpp"
 #include "sim/neighbour_list.hpp"
 
+// AVX clones of the kick loops on x86-64 (no FMA: the same bits as the baseline clone).
+#ifdef JAMFLOW_AVX_CLONES
+#define JAMFLOW_KICK_CLONES [[gnu::target_clones("avx", "default")]]
+#else
+#define JAMFLOW_KICK_CLONES
+#endif
+
 namespace jamflow::sim {
 namespace {
 
@@ -14,7 +21,7 @@ namespace {
 /// them: no separate memset pass) and writes the interleaved positions the pair loop reads.
 /// Vectorised: __restrict plus an explicit simd max reduction; an AVX clone where the CPU has
 /// it (no FMA: the same IEEE operations, so the same bits on every machine).
-[[gnu::target_clones("avx", "default")]] double kick_drift(State& s, double dt, int begin, int end) {
+JAMFLOW_KICK_CLONES double kick_drift(State& s, double dt, int begin, int end) {
   const double h = 0.5 * dt, g = s.gamma_dot;
   double* __restrict x = s.x.data();
   double* __restrict y = s.y.data();
@@ -46,7 +53,7 @@ namespace {
 
 /// Second half kick of particles [begin, end), after adding the force buffers of chunks
 /// 1 … chunks−1 into fx, fy in chunk order (and zeroing them for the next step).
-[[gnu::target_clones("avx", "default")]] void reduce_kick(State& s, double dt, int chunks, int begin, int end) {
+JAMFLOW_KICK_CLONES void reduce_kick(State& s, double dt, int chunks, int begin, int end) {
   const double h = 0.5 * dt;
   const std::size_t n = static_cast<std::size_t>(s.N);
   double* __restrict vx = s.vx.data();

@@ -11,9 +11,11 @@
 #undef JAMFLOW_PAIR_LOOP_NS
 
 namespace jamflow::sim {
+#ifdef JAMFLOW_AVX_CLONES
 namespace pair_loop_avx {
 PairSums chunk_of_list(State& s, double zeta, bool virial, bool track, int c, int chunks, double* fx, double* fy);
 }
+#endif
 
 void pack_positions(State& s) {
   s.xy.resize(2 * static_cast<std::size_t>(s.N));
@@ -22,8 +24,10 @@ void pack_positions(State& s) {
 
 PairSums pair_forces_chunk(State& s, double zeta, bool virial, bool track, int c, int chunks, double* fx,
                            double* fy) {
+#ifdef JAMFLOW_AVX_CLONES
   static const bool avx = __builtin_cpu_supports("avx");
   if (avx) return pair_loop_avx::chunk_of_list(s, zeta, virial, track, c, chunks, fx, fy);
+#endif
   return pair_loop_base::chunk_of_list(s, zeta, virial, track, c, chunks, fx, fy);
 }
 
