@@ -164,7 +164,10 @@ void validate_together(const Parameters& p) {
   // Without calibration, for e → 1 the first-order dissipation error of the step exceeds
   // 1 − e (restitution_vs_dt: ē = 1.00012 at e = 0.9999, Δt = 0.3): such a run heats where it
   // should dissipate, and its T* means nothing. Refused rather than warned: nothing of it is usable.
-  if (p.restitution_calibration == "none" && p.e < 1) {
+  // Checked only for Δt ≥ t_c/50: below, the dissipation error is < 0.4 % of 1 − e and the elastic
+  // error ~1e-7 (tests/sim), and a collision of > 50 steps over 2048 phases would cost seconds
+  // (the campaign validator checks keys against a base with e = 0.001, Δt = 1e-4).
+  if (p.restitution_calibration == "none" && p.e < 1 && p.dt >= t_c / 50) {
     const double mean_e = uncalibrated_mean_restitution(p.e, p.dt);
     if (mean_e >= 1)
       throw ParameterError("dt", fmt::format("{}", p.dt),

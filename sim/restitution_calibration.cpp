@@ -59,7 +59,12 @@ double calibrated_damping(double e, double dt) {
   // The discrete restitution falls monotonically with ζ: g(ζ) = ē(ζ) − e has one root in the
   // bracket. Illinois regula falsi (Dowell & Jarratt 1971) needs ~10 quadratures where
   // bisection to 1e-13 needed ~45. Tolerance 1e-12 in ē: 1e-8 of 1 − e at e = 0.9999.
-  auto g = [&](double zeta) { return phase_averaged_collision(zeta, dt).restitution - e; };
+  // Phases in proportion to Δt/t_c (2048 from Δt = t_c/20 up, at least 32): a collision lasts
+  // t_c/Δt steps, and the phase spread that the quadrature must resolve shrinks with Δt (0.0054
+  // at Δt = 0.2, 6e-5 at 0.02 for e → 1), so the cost per quadrature stays ~2048 × 20 steps.
+  const double t_c = contact_time(damping_from_restitution(e));
+  const int phases = static_cast<int>(std::clamp(20.0 * calibration_phases * dt / t_c, 32.0, double{calibration_phases}));
+  auto g = [&](double zeta) { return phase_averaged_collision(zeta, dt, phases).restitution - e; };
   // Bracket by doubling from the continuous-formula ζ, never near critical damping (ζ → √2,
   // where a collision barely ends and one quadrature costs minutes): ē(0) > e always.
   double lo = 0, g_lo = g(0), hi = damping_from_restitution(e), g_hi = g(hi);

@@ -24,8 +24,8 @@ BinaryCollision head_on_collision(double zeta, double dt, double phase);
 /// Averages over `phases` evenly spaced start phases (midpoint rule).
 BinaryCollision phase_averaged_collision(double zeta, double dt, int phases = calibration_phases);
 
-/// ζ whose phase-averaged discrete restitution equals e to 1e-12 (Illinois regula
-/// falsi on a bracket; cached per (e, dt)).
+/// ζ whose phase-averaged discrete restitution equals e to 1e-12 over calibration_phases (fewer,
+/// in proportion, below Δt = t_c/20); Illinois regula falsi on a bracket; cached per (e, dt).
 double calibrated_damping(double e, double dt);
 
 /// Phase-averaged discrete restitution with the continuous-formula ζ (calibration "none"),
