@@ -78,7 +78,10 @@ Derived derive(const Parameters& p);
 /// contact law, the integrator, the summation order, the preparation protocol).
 /// Revision 2: Lees–Edwards image codes span s_x = −2 … 2 (contacts across the sheared
 /// boundary at large offsets were lost in revision 1).
-inline constexpr int engine_revision = 2;
+/// Revision 3: blocking errors with a plateau test and `<obs>_err_converged` flags (errors,
+/// adaptive-stop trajectories change; fixed-strain means do not); restitution calibration
+/// "discrete" over 2048 start phases; uncalibrated runs with a discrete restitution ≥ 1 refused.
+inline constexpr int engine_revision = 3;
 
 /// Engine version recorded in every run (outside the run's hash); a different value marks a
 /// run "stale". It names the revision, not the git commit, so unrelated commits keep runs.
