@@ -40,6 +40,8 @@ std::vector<std::string> run_ids(const fs::path& ws) {
 /// (inode, mtime) of every summary.json: a recomputed run gets a new one.
 std::map<std::string, std::pair<ino_t, std::int64_t>> summary_stamps(const fs::path& ws) {
   std::map<std::string, std::pair<ino_t, std::int64_t>> out;
+  // A SIGKILL may land before the first run directory exists: then nothing is done yet.
+  if (!fs::is_directory(ws / "runs")) return out;
   for (const auto& id : run_ids(ws)) {
     struct stat st {};
     if (::stat((ws / "runs" / id / "summary.json").c_str(), &st) == 0)
