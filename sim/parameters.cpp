@@ -167,7 +167,11 @@ void validate_together(const Parameters& p) {
   // Checked only for Δt ≥ t_c/50: below, the dissipation error is < 0.4 % of 1 − e and the elastic
   // error ~1e-7 (tests/sim), and a collision of > 50 steps over 2048 phases would cost seconds
   // (the campaign validator checks keys against a base with e = 0.001, Δt = 1e-4).
-  if (p.restitution_calibration == "none" && p.e < 1 && p.dt >= t_c / 50) {
+  // And only for e ≥ 0.99: the step shifts the mean restitution by at most ~1.5e-3 at any
+  // admissible Δt (restitution_vs_dt, e = 0.1 … 0.9999), so below 0.99 it cannot reach 1, and a
+  // heavily damped collision (e → 0) takes up to its step cap per phase: validating a campaign
+  // with e = 0.001 took minutes.
+  if (p.restitution_calibration == "none" && p.e >= 0.99 && p.e < 1 && p.dt >= t_c / 50) {
     const double mean_e = uncalibrated_mean_restitution(p.e, p.dt);
     if (mean_e >= 1)
       throw ParameterError("dt", fmt::format("{}", p.dt),
