@@ -50,58 +50,71 @@ BinaryCollision phase_averaged_collision(double zeta, double dt, int phases) {
   return mean;
 }
 
-double calibrated_damping(double e, double dt) {
-  if (e >= 1) return 0;
+namespace {
+
+// Phases in proportion to Δt/t_c (2048 from Δt = t_c/20 up, at least 32): a collision lasts
+// t_c/Δt steps, and the phase spread that the quadrature must resolve shrinks with Δt (0.0054
+// at Δt = 0.2, 6e-5 at 0.02 for e → 1), so the cost per quadrature stays ~2048 × 20 steps.
+int quadrature_phases(double e, double dt) {
+  const double t_c = contact_time(damping_from_restitution(e));
+  return static_cast<int>(std::clamp(20.0 * calibration_phases * dt / t_c, 32.0, double{calibration_phases}));
+}
+
+// Both quadrature results are functions of (e, dt) alone and cost milliseconds to seconds:
+// computed once per process (every run of a campaign shares them), under a lock.
+template <class Compute>
+double cached(std::map<std::pair<double, double>, double>& cache, double e, double dt, Compute compute) {
   static std::mutex mutex;
-  static std::map<std::pair<double, double>, double> cache;
   std::lock_guard lock(mutex);
   if (auto it = cache.find({e, dt}); it != cache.end()) return it->second;
-  // The discrete restitution falls monotonically with ζ: g(ζ) = ē(ζ) − e has one root in the
-  // bracket. Illinois regula falsi (Dowell & Jarratt 1971) needs ~10 quadratures where
-  // bisection to 1e-13 needed ~45. Tolerance 1e-12 in ē: 1e-8 of 1 − e at e = 0.9999.
-  // Phases in proportion to Δt/t_c (2048 from Δt = t_c/20 up, at least 32): a collision lasts
-  // t_c/Δt steps, and the phase spread that the quadrature must resolve shrinks with Δt (0.0054
-  // at Δt = 0.2, 6e-5 at 0.02 for e → 1), so the cost per quadrature stays ~2048 × 20 steps.
-  const double t_c = contact_time(damping_from_restitution(e));
-  const int phases = static_cast<int>(std::clamp(20.0 * calibration_phases * dt / t_c, 32.0, double{calibration_phases}));
-  auto g = [&](double zeta) { return phase_averaged_collision(zeta, dt, phases).restitution - e; };
-  // Bracket by doubling from the continuous-formula ζ, never near critical damping (ζ → √2,
-  // where a collision barely ends and one quadrature costs minutes): ē(0) > e always.
-  double lo = 0, g_lo = g(0), hi = damping_from_restitution(e), g_hi = g(hi);
-  while (g_hi > 0 && hi < 1.0) {
-    lo = hi, g_lo = g_hi;
-    hi = std::min(2 * hi, 1.0);
-    g_hi = g(hi);
-  }
-  double zeta = hi;
-  int side = 0;
-  for (int it = 0; it < 100 && g_hi < 0 && hi - lo > 1e-15; ++it) {
-    zeta = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-    if (!(zeta > lo && zeta < hi)) zeta = 0.5 * (lo + hi);
-    const double gz = g(zeta);
-    if (std::abs(gz) <= 1e-12) break;
-    if (gz > 0) {
-      lo = zeta, g_lo = gz;
-      if (side == -1) g_hi *= 0.5;
-      side = -1;
-    } else {
-      hi = zeta, g_hi = gz;
-      if (side == 1) g_lo *= 0.5;
-      side = 1;
+  return cache[{e, dt}] = compute();
+}
+
+}  // namespace
+
+double calibrated_damping(double e, double dt) {
+  if (e >= 1) return 0;
+  static std::map<std::pair<double, double>, double> cache;
+  return cached(cache, e, dt, [&] {
+    // The discrete restitution falls monotonically with ζ: g(ζ) = ē(ζ) − e has one root in the
+    // bracket. Illinois regula falsi (Dowell & Jarratt 1971) needs ~10 quadratures where
+    // bisection to 1e-13 needed ~45. Tolerance 1e-12 in ē: 1e-8 of 1 − e at e = 0.9999.
+    const int phases = quadrature_phases(e, dt);
+    auto g = [&](double zeta) { return phase_averaged_collision(zeta, dt, phases).restitution - e; };
+    // Bracket by doubling from the continuous-formula ζ, never near critical damping (ζ → √2,
+    // where a collision barely ends and one quadrature costs minutes): ē(0) > e always.
+    double lo = 0, g_lo = g(0), hi = damping_from_restitution(e), g_hi = g(hi);
+    while (g_hi > 0 && hi < 1.0) {
+      lo = hi, g_lo = g_hi;
+      hi = std::min(2 * hi, 1.0);
+      g_hi = g(hi);
     }
-  }
-  cache[{e, dt}] = zeta;
-  return zeta;
+    double zeta = hi;
+    int side = 0;
+    for (int it = 0; it < 100 && g_hi < 0 && hi - lo > 1e-15; ++it) {
+      zeta = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+      if (!(zeta > lo && zeta < hi)) zeta = 0.5 * (lo + hi);
+      const double gz = g(zeta);
+      if (std::abs(gz) <= 1e-12) break;
+      if (gz > 0) {
+        lo = zeta, g_lo = gz;
+        if (side == -1) g_hi *= 0.5;
+        side = -1;
+      } else {
+        hi = zeta, g_hi = gz;
+        if (side == 1) g_lo *= 0.5;
+        side = 1;
+      }
+    }
+    return zeta;
+  });
 }
 
 double uncalibrated_mean_restitution(double e, double dt) {
-  static std::mutex mutex;
   static std::map<std::pair<double, double>, double> cache;
-  std::lock_guard lock(mutex);
-  if (auto it = cache.find({e, dt}); it != cache.end()) return it->second;
-  const double mean = phase_averaged_collision(damping_from_restitution(e), dt).restitution;
-  cache[{e, dt}] = mean;
-  return mean;
+  return cached(cache, e, dt, [&] {
+    return phase_averaged_collision(damping_from_restitution(e), dt, quadrature_phases(e, dt)).restitution;
+  });
 }
 
 }  // namespace jamflow::sim
