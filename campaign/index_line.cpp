@@ -67,12 +67,6 @@ struct Cursor {
     if (s.substr(i, 5) == "false") return i += 5, b = false, true;
     return false;
   }
-  bool raw_array(std::string& out) {
-    std::string_view v;
-    if (!raw_array(v)) return false;
-    out.assign(v);
-    return true;
-  }
   /// The raw text of a balanced [...] (no brackets inside strings in what we write).
   bool raw_array(std::string_view& out) {
     const std::size_t start = i;
@@ -105,6 +99,14 @@ RunState state_named(std::string_view s, bool& ok) {
   return RunState::corrupt;
 }
 
+/// The text of a string's raw content: as it is, or through the JSON unescaping of Cursor.
+bool text_of(std::string_view raw, bool escaped, std::string& out) {
+  if (!escaped) return out.assign(raw), true;
+  const std::string quoted = '"' + std::string(raw) + '"';
+  Cursor c{quoted};
+  return c.string(out) && c.i == quoted.size();
+}
+
 }  // namespace
 
 std::string index_line(const IndexEntry& e) {
@@ -114,38 +116,36 @@ std::string index_line(const IndexEntry& e) {
                      e.stamp.failure_mtime_ns, e.stamp.params_size, e.label.empty() ? "[]" : e.label);
 }
 
-std::optional<IndexEntry> parse_index_line(std::string_view line) {
-  Cursor c{line};
-  IndexEntry e;
-  std::string state;
-  bool ok = c.expect('[') && c.string(e.id) && c.expect(',') && c.string(e.campaign) && c.expect(',') &&
-            c.string(state) && c.expect(',') && c.string(e.reason) && c.expect(',') && c.string(e.engine) &&
-            c.expect(',') && c.boolean(e.has_checkpoint) && c.expect(',') && c.expect('[') &&
-            c.integer(e.stamp.summary_mtime_ns) && c.expect(',') && c.integer(e.stamp.result_size) && c.expect(',') &&
-            c.integer(e.stamp.failure_mtime_ns) && c.expect(',') && c.integer(e.stamp.params_size) && c.expect(']') &&
-            c.expect(',') && c.raw_array(e.label) && c.expect(']') && c.i == line.size();
-  if (!ok || e.id.empty()) return std::nullopt;
-  e.state = state_named(state, ok);
-  if (!ok) return std::nullopt;
-  return e;
-}
-
 std::optional<IndexLineView> parse_index_view(std::string_view line) {
   Cursor c{line};
   IndexLineView v;
-  std::string_view state, engine;
-  std::int64_t stamp = 0;
-  bool escaped_engine = false;
+  std::string_view state;
   bool ok = c.expect('[') && c.view(v.id, v.escaped) && c.expect(',') && c.view(v.campaign, v.escaped) &&
             c.expect(',') && c.view(state, v.escaped) && c.expect(',') && c.view(v.reason, v.escaped) &&
-            c.expect(',') && c.view(engine, escaped_engine) && c.expect(',') && c.boolean(v.has_checkpoint) &&
-            c.expect(',') && c.expect('[');
-  for (int k = 0; ok && k < 4; ++k) ok = (k == 0 || c.expect(',')) && c.integer(stamp);
-  ok = ok && c.expect(']') && c.expect(',') && c.raw_array(v.label) && c.expect(']') && c.i == line.size();
+            c.expect(',') && c.view(v.engine, v.engine_escaped) && c.expect(',') && c.boolean(v.has_checkpoint) &&
+            c.expect(',') && c.expect('[') && c.integer(v.stamp.summary_mtime_ns) && c.expect(',') &&
+            c.integer(v.stamp.result_size) && c.expect(',') && c.integer(v.stamp.failure_mtime_ns) &&
+            c.expect(',') && c.integer(v.stamp.params_size) && c.expect(']') && c.expect(',') &&
+            c.raw_array(v.label) && c.expect(']') && c.i == line.size();
   if (!ok || v.id.empty()) return std::nullopt;
   v.state = state_named(state, ok);
   if (!ok) return std::nullopt;
   return v;
+}
+
+std::optional<IndexEntry> parse_index_line(std::string_view line) {
+  // The one grammar is parse_index_view's; here the views become strings, unescaped if needed.
+  const auto v = parse_index_view(line);
+  if (!v) return std::nullopt;
+  IndexEntry e;
+  const bool ok = text_of(v->id, v->escaped, e.id) && text_of(v->campaign, v->escaped, e.campaign) &&
+                  text_of(v->reason, v->escaped, e.reason) && text_of(v->engine, v->engine_escaped, e.engine);
+  if (!ok || e.id.empty()) return std::nullopt;
+  e.state = v->state;
+  e.has_checkpoint = v->has_checkpoint;
+  e.stamp = v->stamp;
+  e.label.assign(v->label);
+  return e;
 }
 
 std::string index_header_line(const IndexHeader& h) {

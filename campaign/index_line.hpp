@@ -41,10 +41,12 @@ std::optional<IndexHeader> parse_index_header(std::string_view line);
 /// entry (and its strings) per run. `escaped`: reason or campaign hold JSON escapes, so their
 /// views are not the text; parse_index_line gives the text then.
 struct IndexLineView {
-  std::string_view id, campaign, reason, label;
+  std::string_view id, campaign, reason, engine, label;
   RunState state = RunState::planned;
   bool has_checkpoint = false;
   bool escaped = false;
+  bool engine_escaped = false;
+  FileStamp stamp;
 };
 std::optional<IndexLineView> parse_index_view(std::string_view line);
 

@@ -5,6 +5,7 @@
 
 #include "campaign/atomic_file.hpp"
 #include "campaign/campaign.hpp"
+#include "campaign/index_line.hpp"
 #include "campaign/run_lock.hpp"
 #include "campaign/run_state.hpp"
 #include "campaign/workspace_index.hpp"
@@ -232,4 +233,36 @@ TEST(Status, CountsByStateAndRowsPerRun) {
   const std::string text = status_text(st);
   EXPECT_NE(text.find("planned 2  running 0  done 1  failed 1  corrupt 0  stale 0"), std::string::npos) << text;
   EXPECT_NE(text.find(cs[0].runs[1].id), std::string::npos);
+}
+
+// An index line reads back as the entry it was written from, escapes in the failure reason
+// included, and its view carries the same fields (one grammar serves both readers).
+TEST(IndexLine, RoundTripsAnEntryWithEscapesInTheReason) {
+  using namespace jamflow::campaign;
+  IndexEntry e;
+  e.id = "0123456789abcdef";
+  e.campaign = "P_eta_poly_e0.9-quick";
+  e.state = RunState::failed;
+  e.reason = "overlap 0.31 at step 12 \"particle 7\"\n\tpath C:\\tmp";
+  e.engine = "jamflow-sim 0.1.0 (revision 3)";
+  e.has_checkpoint = true;
+  e.stamp = {1700000000123456789, 4096, -1, 321};
+  e.label = "[512,0.85,0.9,0.000111,\"bi\",1]";
+  const std::string line = index_line(e);
+  const auto back = parse_index_line(line);
+  ASSERT_TRUE(back) << line;
+  EXPECT_EQ(back->id, e.id);
+  EXPECT_EQ(back->campaign, e.campaign);
+  EXPECT_EQ(back->state, e.state);
+  EXPECT_EQ(back->reason, e.reason);
+  EXPECT_EQ(back->engine, e.engine);
+  EXPECT_EQ(back->has_checkpoint, e.has_checkpoint);
+  EXPECT_EQ(back->stamp, e.stamp);
+  EXPECT_EQ(back->label, e.label);
+  const auto view = parse_index_view(line);
+  ASSERT_TRUE(view);
+  EXPECT_TRUE(view->escaped);
+  EXPECT_EQ(view->stamp, e.stamp);
+  EXPECT_EQ(view->id, e.id);
+  EXPECT_FALSE(parse_index_line(line.substr(0, line.size() - 1)));  // truncated: not trusted
 }
