@@ -60,7 +60,7 @@ int cmd_plan(const PlanOptions& o) {
 int cmd_status(const StatusOptions& o) {
   return guarded("status", [&] {
     const std::string text =
-        o.json ? campaign::status_json(o.workspace).dump(1) + "\n" : campaign::status_report(o.workspace);
+        o.json ? campaign::status_json_report(o.workspace) : campaign::status_report(o.workspace);
     std::fwrite(text.data(), 1, text.size(), stdout);
     return 0;
   });

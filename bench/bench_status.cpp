@@ -121,11 +121,21 @@ void BM_StatusTextFullScan(benchmark::State& state) {
   state.counters["runs"] = run_count();
 }
 
-/// `jamflow status --json`: the same through the JSON document.
+/// status_json(ws).dump(1): the nlohmann document (what `status --json` printed before).
 void BM_StatusJson(benchmark::State& state) {
   const fs::path& ws = workspace();
   for (auto _ : state) {
     const std::string text = campaign::status_json(ws).dump(1);
+    benchmark::DoNotOptimize(text.data());
+  }
+  state.counters["runs"] = run_count();
+}
+
+/// `jamflow status --json` as it prints: the text written straight from the snapshot.
+void BM_StatusJsonText(benchmark::State& state) {
+  const fs::path& ws = workspace();
+  for (auto _ : state) {
+    const std::string text = campaign::status_json_report(ws);
     benchmark::DoNotOptimize(text.data());
   }
   state.counters["runs"] = run_count();
@@ -136,5 +146,6 @@ void BM_StatusJson(benchmark::State& state) {
 BENCHMARK(BM_StatusText)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->MinTime(2);
 BENCHMARK(BM_StatusTextFullScan)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->MinTime(2);
 BENCHMARK(BM_StatusJson)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->MinTime(2);
+BENCHMARK(BM_StatusJsonText)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->MinTime(2);
 
 BENCHMARK_MAIN();

@@ -120,6 +120,10 @@ nlohmann::json status_json(const std::filesystem::path& workspace);
 std::string status_text(const nlohmann::json& status);
 /// The same text as status_text(status_json(workspace)), built without the JSON document.
 std::string status_report(const std::filesystem::path& workspace);
+/// The same document as status_json(workspace), written as text straight from the snapshot
+/// (one run per line): what `status --json` prints; building the nlohmann document for
+/// 100 000 runs took 2.4 s.
+std::string status_json_report(const std::filesystem::path& workspace);
 
 /// `jamflow plan`: what `run` would do, without writing anything.
 nlohmann::json plan_json(const std::vector<Campaign>& campaigns, const std::filesystem::path& workspace);

@@ -177,32 +177,21 @@ std::array<std::string, 6> label_cells(const std::string& label) {
 void label_cells(std::string_view label, std::array<std::string, 6>& cells) {
   // clear + push_back, not assign("-"): GCC 12 reports a false -Wrestrict on the latter.
   for (auto& c : cells) c.clear(), c.push_back('-');
-  std::size_t k = 0, i = 1;
-  while (i < label.size() && k < cells.size()) {
-    std::size_t end = i;
-    if (label[i] == '"') {
-      end = label.find('"', i + 1);
-      if (end == std::string_view::npos) break;
-      cells[k].assign(label.substr(i + 1, end - i - 1));
-      end = label.find_first_of(",]", end);
-    } else {
-      end = label.find_first_of(",]", i);
-      if (end == std::string_view::npos) break;
-      const std::string_view tok = label.substr(i, end - i);
-      if (tok != "null") {  // null stays "-"
-        double v = 0;
-        if (tok.find_first_of(".eE") != std::string_view::npos &&
-            std::from_chars(tok.data(), tok.data() + tok.size(), v).ec == std::errc()) {
-          cells[k].clear();
-          fmt::format_to(std::back_inserter(cells[k]), "{:.6g}", v);
-        } else {
-          cells[k].assign(tok);
-        }
-      }
+  for_each_label_element(label, [&](std::size_t k, std::string_view tok) {
+    if (tok.front() == '"') {
+      cells[k].assign(tok.substr(1, tok.size() - 2));
+      return;
     }
-    ++k;
-    i = end + 1;
-  }
+    if (tok == "null") return;  // null stays "-"
+    double v = 0;
+    if (tok.find_first_of(".eE") != std::string_view::npos &&
+        std::from_chars(tok.data(), tok.data() + tok.size(), v).ec == std::errc()) {
+      cells[k].clear();
+      fmt::format_to(std::back_inserter(cells[k]), "{:.6g}", v);
+    } else {
+      cells[k].assign(tok);
+    }
+  });
 }
 
 }  // namespace jamflow::campaign

@@ -3,6 +3,7 @@
 // text form is built straight from the snapshot's views, without an intermediate JSON
 // document or a string per cell: on 100 000 runs that document alone costs more than the 1 s
 // budget.
+#include <algorithm>
 #include <map>
 
 #include <fmt/format.h>
@@ -88,6 +89,21 @@ std::string note_of(std::string_view state, std::string_view reason, bool checkp
   return note;
 }
 
+/// A JSON string literal: the text itself when nothing in it needs escaping (ids, campaign
+/// names, most reasons), else nlohmann's serialisation of it.
+void append_json_string(std::string& out, std::string_view text) {
+  const bool plain = std::none_of(text.begin(), text.end(), [](char c) {
+    return c == '"' || c == '\\' || static_cast<unsigned char>(c) < 0x20;
+  });
+  if (plain) {
+    out += '"';
+    out += text;
+    out += '"';
+  } else {
+    out += nlohmann::json(std::string(text)).dump();
+  }
+}
+
 }  // namespace
 
 nlohmann::json status_json(const std::filesystem::path& ws) {
@@ -103,6 +119,63 @@ nlohmann::json status_json(const std::filesystem::path& ws) {
   }
   nlohmann::json out = {{"workspace", ws.string()}, {"total", s.snap.runs.size()}, {"counts", counts}, {"runs", runs}};
   if (!s.jobs.empty()) out["slurm"] = {{"jobs", s.jobs}, {"squeue", s.squeue_ok ? "ok" : "unavailable"}, {"queued", s.queued}};
+  return out;
+}
+
+std::string status_json_report(const std::filesystem::path& ws) {
+  const Status s = gather(ws);
+  std::string out;
+  out.reserve(s.snap.runs.size() * 160 + 512);
+  out += "{\"workspace\": ";
+  append_json_string(out, ws.string());
+  fmt::format_to(std::back_inserter(out), ", \"total\": {}, \"counts\": {{", s.snap.runs.size());
+  for (std::size_t k = 0; k < all_states.size(); ++k)
+    fmt::format_to(std::back_inserter(out), "{}\"{}\": {}", k ? ", " : "", to_string(all_states[k]),
+                   s.counts.count(all_states[k]) ? s.counts.at(all_states[k]) : 0);
+  out += "},\n\"runs\": [";
+  std::array<std::string, 6> state_names;
+  for (auto st : all_states) state_names[static_cast<std::size_t>(st)] = to_string(st);
+  bool first = true;
+  for (const auto& e : s.snap.runs) {
+    out += first ? "\n{\"id\": " : ",\n{\"id\": ";
+    first = false;
+    append_json_string(out, e.id);
+    out += ", \"campaign\": ";
+    append_json_string(out, e.campaign);
+    out += ", \"state\": \"";
+    out += state_names[static_cast<std::size_t>(e.state)];
+    out += "\", \"reason\": ";
+    append_json_string(out, e.reason);
+    out += e.has_checkpoint ? ", \"checkpoint\": true, \"params\": {" : ", \"checkpoint\": false, \"params\": {";
+    bool first_key = true;
+    // The label's elements are JSON tokens already (written by nlohmann): spliced, nulls left out.
+    for_each_label_element(e.label, [&](std::size_t k, std::string_view token) {
+      if (token == "null") return;
+      out += first_key ? "\"" : ", \"";
+      first_key = false;
+      out += label_keys[k];
+      out += "\": ";
+      out += token;
+    });
+    out += '}';
+    if (!s.scheduler.empty())
+      if (auto it = s.scheduler.find(std::string(e.id)); it != s.scheduler.end()) {
+        out += ", \"slurm\": ";
+        append_json_string(out, it->second);
+      }
+    out += '}';
+  }
+  out += "\n]";
+  if (!s.jobs.empty()) {
+    out += ",\n\"slurm\": {\"jobs\": [";
+    for (std::size_t k = 0; k < s.jobs.size(); ++k) {
+      if (k) out += ", ";
+      append_json_string(out, s.jobs[k]);
+    }
+    fmt::format_to(std::back_inserter(out), "], \"squeue\": \"{}\", \"queued\": {}}}", s.squeue_ok ? "ok" : "unavailable",
+                   s.queued);
+  }
+  out += "}\n";
   return out;
 }
 

@@ -235,6 +235,38 @@ TEST(Status, CountsByStateAndRowsPerRun) {
   EXPECT_NE(text.find(cs[0].runs[1].id), std::string::npos);
 }
 
+// `status --json` writes its text straight from the snapshot: it must be the same document
+// as status_json, escapes in a failure reason and the label's string and nulls included.
+TEST(Status, JsonTextIsTheSameDocument) {
+  ScratchDir d;
+  const auto cs = four_runs(d);
+  const fs::path ws = d / "ws";
+  register_campaigns(cs, ws);
+  make_done(layout::run_dir(ws, cs[0].runs[0].id), {{"status", "done"}});
+  write_text(layout::run_dir(ws, cs[0].runs[1].id) / layout::failure,
+             R"({"reason": "overlap \"7\"\n\tC:\\tmp"})");
+  for (int call = 0; call < 2; ++call) {  // the first call writes the index, the second reads it
+    const auto doc = status_json(ws);
+    const auto text = status_json_report(ws);
+    EXPECT_EQ(nlohmann::json::parse(text), doc) << text;
+    EXPECT_EQ(doc["runs"][1]["reason"], "overlap \"7\"\n\tC:\\tmp");
+  }
+}
+
+// The label splitter: strings with escaped quotes and commas, nulls, and a short array.
+TEST(IndexLine, LabelElementsAreJsonTokens) {
+  using namespace jamflow::campaign;
+  std::vector<std::string> tokens;
+  for_each_label_element(R"([512,null,0.9,1.11e-05,"b\",i,]",3])",
+                         [&](std::size_t k, std::string_view t) { tokens.push_back(std::to_string(k) + ":" + std::string(t)); });
+  EXPECT_EQ(tokens, (std::vector<std::string>{"0:512", "1:null", "2:0.9", "3:1.11e-05", R"(4:"b\",i,]")", "5:3"}));
+  tokens.clear();
+  for_each_label_element("[1,2]", [&](std::size_t, std::string_view t) { tokens.emplace_back(t); });
+  EXPECT_EQ(tokens, (std::vector<std::string>{"1", "2"}));
+  const auto cells = label_cells(R"([512,null,0.9,1.11e-05,"bi",3])");
+  EXPECT_EQ(cells, (std::array<std::string, 6>{"512", "-", "0.9", "1.11e-05", "bi", "3"}));
+}
+
 // An index line reads back as the entry it was written from, escapes in the failure reason
 // included, and its view carries the same fields (one grammar serves both readers).
 TEST(IndexLine, RoundTripsAnEntryWithEscapesInTheReason) {
