@@ -100,6 +100,7 @@ MeanError blocking_error(const std::vector<double>& values) {
     r.err = curve[opt].err;
     for (int k = opt + 1; k < levels && curve[k].blocks >= plateau_err_blocks; ++k)
       if (curve[k].err > r.err) r.err = curve[k].err, r.level = k;
+    r.tau_int = 0.5 * (r.err / naive) * (r.err / naive);
     return r;
   }
   // Not converged: the correlation time is not small against the series. A conservative error
@@ -112,6 +113,7 @@ MeanError blocking_error(const std::vector<double>& values) {
     if (e > r.err) r.err = e, r.level = k;
   }
   r.inflation = r.err / curve[r.level].err;
+  r.tau_int = 0.5 * (r.err / naive) * (r.err / naive);
   return r;
 }
 
@@ -185,7 +187,24 @@ MeanError ratio_error(const std::vector<const std::vector<double>*>& series,
   r.err *= lin.inflation;
   r.converged = lin.converged;
   r.inflation = lin.inflation;
+  r.tau_int = lin.tau_int;
   return r;
+}
+
+bool error_to_stop_on(const MeanError& m, std::size_t n) {
+  const double len = static_cast<double>(n);
+  return len >= stop_min_entries && std::isfinite(m.err) && (m.converged || len >= stop_min_span * m.tau_int);
+}
+
+double projected_relative_error(std::size_t n, const std::function<double(std::size_t)>& rel) {
+  double sum = 0;
+  for (std::size_t q = 4; q <= 8; ++q) {
+    const std::size_t k = n * q / 8;
+    const double r = rel(k);
+    if (!std::isfinite(r)) return std::numeric_limits<double>::infinity();
+    sum += r * std::sqrt(static_cast<double>(k) / static_cast<double>(n));  // err ∝ 1/√k
+  }
+  return sum / 5;
 }
 
 }  // namespace jamflow::sim

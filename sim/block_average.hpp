@@ -29,6 +29,9 @@ struct MeanError {
   int level = 0;           ///< blocking level the error comes from: blocks of 2^level entries
   bool converged = true;   ///< the blocking curve reached a plateau (see blocking_error)
   double inflation = 1;    ///< err / (the plain blocking error at `level`), ≥ 1 when unconverged
+  /// Integrated autocorrelation time in entries implied by err: ½ (err / naive err)², since
+  /// err² = 2 τ_int σ² / n for n ≫ τ_int (the naive error σ / √n assumes independent entries).
+  double tau_int = 0.5;
 };
 
 /// Blocking parameters (Flyvbjerg & Petersen 1989; Lee et al., PRE 83, 066706 (2011)).
@@ -56,5 +59,24 @@ MeanError blocked_jackknife(const std::vector<const std::vector<double>*>& serie
 /// jackknife at that level times that inflation.
 MeanError ratio_error(const std::vector<const std::vector<double>*>& series,
                       const std::function<double(const std::vector<double>&)>& f);
+
+/// The adaptive stop (Sampler::worst_relative_error, README "Adaptive stop against a fixed
+/// strain"). An error is one to stop on when it converged, or when its series of n entries spans
+/// ≥ 32 of its own τ_int estimates (the conservative error then has blocks of ≥ 8 τ_int at its
+/// 4-block level), and n ≥ 256 (enough levels to see τ_int at all). A series of 2–8 τ_int can
+/// look flat by chance: with 20 instead of 32, 2 % of AR(1) series of 2 τ_int passed at every
+/// prefix below, with 32 none of 400 (tests/sim/test_adaptive_stop.cpp).
+inline constexpr long long stop_min_entries = 256;
+inline constexpr double stop_min_span = 32;
+bool error_to_stop_on(const MeanError& m, std::size_t n);
+
+/// The relative error the stop compares with its target at n entries: the mean over the prefixes
+/// of n/2, 5n/8, …, n entries of their relative error scaled to n entries, r(k) √(k/n).
+/// `rel(k)` is the relative error of the first k entries, +inf if it is not one to stop on. One
+/// look at a noisy error estimate stops on its downward fluctuations (optional stopping: over
+/// AR(1) realisations χ² = 1.6–1.7 at the first look below target); the prefixes average the
+/// estimate over the last doubling of the series (χ² 0.9–1.1), and need only the series itself,
+/// so a resumed run stops where an uninterrupted one does.
+double projected_relative_error(std::size_t n, const std::function<double(std::size_t)>& rel);
 
 }  // namespace jamflow::sim

@@ -81,7 +81,11 @@ Derived derive(const Parameters& p);
 /// Revision 3: blocking errors with a plateau test and `<obs>_err_converged` flags (errors,
 /// adaptive-stop trajectories change; fixed-strain means do not); restitution calibration
 /// "discrete" over 2048 start phases; uncalibrated runs with a discrete restitution ≥ 1 refused.
-inline constexpr int engine_revision = 3;
+/// Revision 4: the adaptive stop may stop on an unconverged (conservative) error once every
+/// prefix of the series spans ≥ 32 τ_int, and compares the prefix-averaged error with the
+/// target (block_average.hpp): runs with target_rel_error > 0 stop elsewhere; fixed-strain
+/// runs are unchanged.
+inline constexpr int engine_revision = 4;
 
 /// Engine version recorded in every run (outside the run's hash); a different value marks a
 /// run "stale". It names the revision, not the git commit, so unrelated commits keep runs.

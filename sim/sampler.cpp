@@ -1,6 +1,7 @@
 #include "sim/sampler.hpp"
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -93,9 +94,26 @@ void Sampler::take_snapshot(const State& s, double strain) {
   ++work.snapshots;
 }
 
+namespace {
+
+/// The ratios of means of DESIGN.md §2 whose errors come from the blocked jackknife.
+struct Ratios {
+  double n, g, rho, s0, t_c;  // number density, γ̇, material density ρ = n m / φ, s0, t_c
+  double P_star(const std::vector<double>& m) const { return m[0] / (n * m[1]) - 1; }          // P, T
+  double eta_star(const std::vector<double>& m) const { return (m[0] / g) / (rho * std::sqrt(2 * m[1]) * s0 / 2); }  // S, T
+};
+
+Ratios ratios_of(const Parameters& p, const Derived& d, double V) {
+  const double n = p.N / V;
+  return {n, d.gamma_dot, n / p.phi, mean_free_path_scale(p, d), d.t_c};
+}
+
+}  // namespace
+
 nlohmann::json Sampler::observables(const Parameters& p, const Derived& d, double V) const {
   nlohmann::json j = nlohmann::json::object();
-  const double n = p.N / V, g = d.gamma_dot, s0 = mean_free_path_scale(p, d);
+  const Ratios r = ratios_of(p, d, V);
+  const double n = r.n, g = r.g, s0 = r.s0;
   if (flags.stress && !P.values.empty()) {
     const MeanError se = blocking_error(S.values);
     put(j, "pressure", blocking_error(P.values));
@@ -103,11 +121,8 @@ nlohmann::json Sampler::observables(const Parameters& p, const Derived& d, doubl
     put(j, "viscosity", scaled(se, 1 / g));
     // Ratios of means with blocked-jackknife errors (DESIGN.md §2), the level and the plateau
     // test from the linearised series of each ratio (ratio_error).
-    put(j, "P_star", ratio_error({&P.values, &T.values}, [&](const std::vector<double>& m) { return m[0] / (n * m[1]) - 1; }));
-    const double rho = n / p.phi;  // material density ρ = n m / φ
-    put(j, "eta_star", ratio_error({&S.values, &T.values}, [&](const std::vector<double>& m) {
-          return (m[0] / g) / (rho * std::sqrt(2 * m[1]) * s0 / 2);
-        }));
+    put(j, "P_star", ratio_error({&P.values, &T.values}, [&](const std::vector<double>& m) { return r.P_star(m); }));
+    put(j, "eta_star", ratio_error({&S.values, &T.values}, [&](const std::vector<double>& m) { return r.eta_star(m); }));
     put(j, "omega", ratio_error({&S.values, &T.values}, [&](const std::vector<double>& m) { return g * m[0] / (n * m[1]); }));
     put(j, "tau_omega_star", ratio_error({&S.values, &T.values}, [&](const std::vector<double>& m) { return n * m[1] / m[0]; }));
     put(j, "tau_c_omega_star",
@@ -129,15 +144,34 @@ nlohmann::json Sampler::observables(const Parameters& p, const Derived& d, doubl
 }
 
 double Sampler::worst_relative_error(const Parameters& p, const Derived& d, double V) const {
-  const nlohmann::json j = observables(p, d, V);
+  const Ratios r = ratios_of(p, d, V);
+  // The headline observables P*, η*, T, Z, collision rate (T* and the other ratios follow T, S).
+  std::vector<std::pair<std::size_t, std::function<MeanError(std::size_t)>>> errors;  // (entries, error of a prefix)
+  auto head = [](const Series& s, std::size_t k) {
+    return std::vector<double>(s.values.begin(), s.values.begin() + static_cast<long>(k));
+  };
+  if (flags.stress && !P.values.empty()) {
+    errors.emplace_back(P.values.size(), [&](std::size_t k) {
+      const auto Pk = head(P, k), Tk = head(T, k);
+      return ratio_error({&Pk, &Tk}, [&](const std::vector<double>& m) { return r.P_star(m); });
+    });
+    errors.emplace_back(S.values.size(), [&](std::size_t k) {
+      const auto Sk = head(S, k), Tk = head(T, k);
+      return ratio_error({&Sk, &Tk}, [&](const std::vector<double>& m) { return r.eta_star(m); });
+    });
+  }
+  for (const Series* s : {&T, &Z, &rate}) {
+    const bool on = s == &T ? flags.temperature : (s == &Z ? flags.contacts : flags.collisions);
+    if (on && !s->values.empty()) errors.emplace_back(s->values.size(), [&, s](std::size_t k) { return blocking_error(head(*s, k)); });
+  }
   double worst = 0;
-  for (const char* key : {"P_star", "eta_star", "T", "Z", "collision_rate"}) {
-    if (!j.contains(key)) continue;
-    // An error without a plateau is not an error to stop on (the run is too short to know it).
-    if (!j[std::string(key) + "_err_converged"].get<bool>()) return std::numeric_limits<double>::infinity();
-    const double m = j[key]["mean"].get<double>(), e = j[key]["err"].is_number() ? j[key]["err"].get<double>() : NAN;
-    if (!std::isfinite(e) || m == 0) return std::numeric_limits<double>::infinity();
-    worst = std::max(worst, std::abs(e / m));
+  for (const auto& [n, error] : errors) {
+    const double e = projected_relative_error(n, [&](std::size_t k) {
+      const MeanError m = error(k);
+      return error_to_stop_on(m, k) && m.mean != 0 ? std::abs(m.err / m.mean) : std::numeric_limits<double>::infinity();
+    });
+    worst = std::max(worst, e);
+    if (!std::isfinite(worst)) break;
   }
   return worst;
 }

@@ -46,7 +46,9 @@ struct Sampler {
 
   /// The observables as {"mean", "err"} under the names of DESIGN.md §6.
   nlohmann::json observables(const Parameters& p, const Derived& d, double V) const;
-  /// Largest relative error among the requested headline observables (adaptive stop).
+  /// Largest relative error among the requested headline observables as the adaptive stop sees
+  /// it (projected_relative_error of errors to stop on, block_average.hpp); +inf while any of
+  /// them is not yet one to stop on.
   double worst_relative_error(const Parameters& p, const Derived& d, double V) const;
   VelocityProfile profile(double L) const;
 };

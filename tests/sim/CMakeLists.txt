@@ -19,3 +19,5 @@ jamflow_test(test_sim_restitution_calibration SOURCES test_restitution_calibrati
 # the engine's `<obs>_err_converged` flags with the adaptive stop that refuses to stop on them.
 jamflow_test(test_sim_blocking_plateau SOURCES test_blocking_plateau.cpp LIBS jamflow_sim GSL::gsl LABELS sim)
 jamflow_test(test_sim_error_flags SOURCES test_error_flags.cpp LIBS jamflow_sim LABELS sim)
+# The adaptive stop's rule on AR(1) series: where it stops and whether its error covers the truth.
+jamflow_test(test_sim_adaptive_stop SOURCES test_adaptive_stop.cpp LIBS jamflow_sim GSL::gsl LABELS sim)

@@ -5,40 +5,17 @@
 
 #include <gtest/gtest.h>
 
-#include <gsl/gsl_randist.h>
-#include <gsl/gsl_rng.h>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "sim/block_average.hpp"
+#include "ar1.hpp"
 
 using namespace jamflow::sim;
+using namespace jamflow::sim::testing;
 
 namespace {
-
-double a_for_tau(double tau_int) { return (2 * tau_int - 1) / (2 * tau_int + 1); }
-
-double exact_error(double a, int n) {
-  double sum = n, at = 1;
-  for (int t = 1; t < n; ++t) sum += 2.0 * (n - t) * (at *= a);
-  return std::sqrt(sum / (1 - a * a)) / n;
-}
-
-struct Ar1 {
-  gsl_rng* rng;
-  explicit Ar1(unsigned long seed) : rng(gsl_rng_alloc(gsl_rng_mt19937)) { gsl_rng_set(rng, seed); }
-  ~Ar1() { gsl_rng_free(rng); }
-  Ar1(const Ar1&) = delete;
-  Ar1& operator=(const Ar1&) = delete;
-  std::vector<double> series(double a, int n) {  // stationary start
-    std::vector<double> x(n);
-    double v = gsl_ran_gaussian(rng, 1 / std::sqrt(1 - a * a));
-    for (double& xt : x) xt = (v = a * v + gsl_ran_gaussian(rng, 1.0));
-    return x;
-  }
-};
 
 struct Ratios {
   std::vector<double> r;

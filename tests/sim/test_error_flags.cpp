@@ -37,23 +37,28 @@ TEST(ErrorFlags, EveryObservableHasItsFlagAndShortMonoTIsUnconverged) {
   EXPECT_EQ(s["T_err_converged"], s["T_star_err_converged"]);
 }
 
-// The stop rule: the run may end before strain_max only when every headline error is below the
-// target AND converged; otherwise it samples up to strain_max.
-TEST(ErrorFlags, AdaptiveStopNeverStopsOnAnUnconvergedError) {
+// The stop rule (block_average.hpp, stop_min_span): the run may end before strain_max only
+// when each headline error, over the prefixes of the last doubling of its series, is below the
+// target and each prefix spans >= 32 of its own tau_int estimates (or converged). Mono T's tau_int
+// is a strain of ~1.5-4 (bench/study/correlation, N = 2401), so a sampled strain of 2 never
+// qualifies, however loose the target.
+TEST(ErrorFlags, AdaptiveStopNeverStopsOnASeriesOfAFewCorrelationTimes) {
   for (const double target : {0.05, 0.2}) {
     const nlohmann::json s = mono({{"strain_sample", 0.5}, {"strain_max", 2}, {"target_rel_error", target}});
-    const double sampled = s["strain_sampled"].get<double>();
-    bool all_converged = true;
-    for (const char* o : headline) all_converged = all_converged && s[std::string(o) + "_err_converged"].get<bool>();
-    if (sampled < 2 - 1e-3) {  // stopped early
-      EXPECT_TRUE(all_converged) << "stopped at strain " << sampled << " on an unconverged error";
-      for (const char* o : headline)
-        EXPECT_LE(std::abs(s[o]["err"].get<double>() / s[o]["mean"].get<double>()), target) << o;
-    } else {
-      EXPECT_NEAR(sampled, 2.0, 1e-3);
-    }
-    if (!all_converged) {
-      EXPECT_NEAR(sampled, 2.0, 1e-3) << target;
-    }
+    EXPECT_NEAR(s["strain_sampled"].get<double>(), 2.0, 1e-3) << target;
   }
+}
+
+// Where the correlations are short (bidisperse phi = 0.80: tau_int of a strain ~0.25, so 64 of
+// them within strain 16) the stop fires before strain_max with every headline error at or below the target (the
+// prefix average may pass while the full series' own error is a little above it: bound 1.3x).
+// Measured: stopped at strain 16.48 of 40, errors 1.3 % (P*) … 2.1 % (Z) against 3 %: at this
+// N the span condition, not the target, decides.
+TEST(ErrorFlags, AdaptiveStopFiresWhereCorrelationsAreShort) {
+  const nlohmann::json s = run(parameters_from_json({{"N", 256}, {"phi", 0.80}, {"e", 0.9}, {"dispersity", "bi"},
+                                                     {"strain_equil", 1}, {"strain_sample", 0.5}, {"strain_max", 40},
+                                                     {"target_rel_error", 0.03}})).summary;
+  const double sampled = s["strain_sampled"].get<double>();
+  EXPECT_LT(sampled, 40 - 1e-3);
+  for (const char* o : headline) EXPECT_LE(std::abs(s[o]["err"].get<double>() / s[o]["mean"].get<double>()), 1.3 * 0.03) << o;
 }
