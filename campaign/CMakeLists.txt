@@ -6,6 +6,7 @@ add_library(jamflow_campaign
   index_line.cpp
   local_executor.cpp
   plan.cpp
+  plan_speed.cpp
   problems.cpp
   run_identity.cpp
   run_lock.cpp

@@ -9,6 +9,7 @@
 
 #include "campaign/campaign.hpp"
 #include "campaign/executors.hpp"
+#include "campaign/plan_speed.hpp"
 #include "campaign/workspace_index.hpp"
 #include "sim/engine.hpp"
 
@@ -16,41 +17,35 @@ namespace jamflow::campaign {
 
 namespace {
 
-// Used when the workspace has no done run to measure the engine speed from; the output says
-// it is assumed. Measured on one core of the CI machine class (README, "Speed", "Scales"):
-// whole quick-scale runs (N = 128-512, preparation included) 1.0e8 particle-steps per CPU
-// second; sheared steps 1.5e8 at phi = 0.80 but 4.4e7 at phi = 0.84 (contacts), so 8e7.
-constexpr double assumed_speed = 8e7;
+struct RunCost {
+  double lo, hi;        ///< sheared steps: (strain_equil + strain) / (γ̇ Δt), preparation not counted
+  double phi, N, threads;
+};
 
-/// Sheared steps of a run: (strain_equil + strain) / (γ̇ Δt); the preparation is not counted.
-std::pair<double, double> sheared_steps(const nlohmann::json& params) {
+RunCost run_cost(const nlohmann::json& params) {
   const sim::Parameters p = sim::parameters_from_json(params);
   const sim::Derived d = sim::derive(p);
   const double per_strain = 1.0 / (d.gamma_dot * p.dt);
   const double lo = (p.strain_equil + p.strain_sample) * per_strain;
   const double hi = p.target_rel_error > 0 ? (p.strain_equil + std::max(p.strain_max, p.strain_sample)) * per_strain : lo;
-  return {std::ceil(lo), std::ceil(hi)};
+  return {std::ceil(lo), std::ceil(hi), p.phi, static_cast<double>(p.N), static_cast<double>(std::max(1, p.threads))};
 }
 
 }  // namespace
 
 nlohmann::json plan_json(const std::vector<Campaign>& campaigns, const std::filesystem::path& ws) {
   std::map<std::string, IndexEntry> state;
-  std::vector<double> speeds;
+  // Per-run speed (plan_speed.hpp): rates differ ~3x between phi = 0.80 and 0.84 (contacts) and
+  // fall with N, so one speed for all runs misestimates a mixed campaign.
+  SpeedModel model;
   if (std::filesystem::exists(ws)) {
     for (auto& e : scan_workspace(ws, false)) state.emplace(e.id, std::move(e));
     for (const auto& r : WorkspaceReader(ws).runs())
       if (r.state == RunState::done && r.summary.is_object() && r.summary.contains("particle_steps_per_s") &&
-          r.summary["particle_steps_per_s"].is_number())
-        speeds.push_back(r.summary["particle_steps_per_s"].get<double>() /
-                         std::max(1, r.params.value("threads", 1)));
-  }
-  double speed = assumed_speed;
-  std::string speed_source = "assumed (no done run in the workspace to measure it from)";
-  if (!speeds.empty()) {
-    std::nth_element(speeds.begin(), speeds.begin() + speeds.size() / 2, speeds.end());
-    speed = speeds[speeds.size() / 2];
-    speed_source = fmt::format("measured: median over {} done run(s) in the workspace", speeds.size());
+          r.summary["particle_steps_per_s"].is_number()) {
+        const RunCost c = run_cost(r.params);
+        model.samples.push_back({c.phi, c.N, r.summary["particle_steps_per_s"].get<double>() / c.threads});
+      }
   }
   nlohmann::json out = {{"workspace", ws.string()}, {"campaigns", nlohmann::json::array()}};
   double total_lo = 0, total_hi = 0, core_s_lo = 0, core_s_hi = 0;
@@ -59,7 +54,7 @@ nlohmann::json plan_json(const std::vector<Campaign>& campaigns, const std::file
   for (const auto& c : campaigns) {
     nlohmann::json cj = {{"name", c.name}, {"file", c.file.string()}, {"runs", c.runs.size()}};
     nlohmann::json create = nlohmann::json::array(), present = nlohmann::json::object();
-    double lo = 0, hi = 0;
+    double lo = 0, hi = 0, core_lo = 0, core_hi = 0;
     std::size_t compute = 0;
     for (const auto& r : c.runs) {
       const auto it = state.find(r.id);
@@ -74,29 +69,31 @@ nlohmann::json plan_json(const std::vector<Campaign>& campaigns, const std::file
         if (it->second.state != RunState::planned && it->second.state != RunState::running) continue;
       }
       ++compute;
-      const auto [a, b] = sheared_steps(r.params);
-      const double n = r.params.value("N", 0);
+      const RunCost rc = run_cost(r.params);
+      const double a = rc.lo, b = rc.hi, n = rc.N, threads = rc.threads, speed = model.speed(rc.phi, rc.N);
       if (seen.insert(r.id).second) {
-        const double threads = std::max(1, r.params.value("threads", 1));
         total_lo += n * a, total_hi += n * b;
         core_s_lo += n * a / speed * threads, core_s_hi += n * b / speed * threads;
         ++to_compute;
         if (it == state.end()) ++to_create;
       }
       lo += n * a, hi += n * b;
+      core_lo += n * a / speed * threads, core_hi += n * b / speed * threads;
     }
     cj["to_create"] = create;
     cj["present"] = present;
     cj["to_compute"] = compute;
     cj["particle_steps"] = {lo, hi};
+    cj["core_hours"] = {core_lo / 3600, core_hi / 3600};
     out["campaigns"].push_back(std::move(cj));
   }
   out["total"] = {{"to_create", to_create},
                   {"to_compute", to_compute},
                   {"particle_steps", {total_lo, total_hi}},
                   {"core_hours", {core_s_lo / 3600, core_s_hi / 3600}},
-                  {"particle_steps_per_s", speed},
-                  {"speed_source", speed_source}};
+                  // The effective rate: particle-steps over core-seconds of the runs to compute.
+                  {"particle_steps_per_s", core_s_lo > 0 ? total_lo / core_s_lo : model.speed(0.8, 2401)},
+                  {"speed_source", model.source()}};
   return out;
 }
 
@@ -118,7 +115,7 @@ std::string plan_text(const nlohmann::json& plan) {
   }
   const auto& t = plan["total"];
   out += fmt::format(
-      "total: {} run(s) to compute ({} new): {} particle-steps, {} core-hours at {:.3g} particle-steps/s per core ({})\n"
+      "total: {} run(s) to compute ({} new): {} particle-steps, {} core-hours at {:.3g} particle-steps/s per core on average ({})\n"
       "(particle-steps = N x (strain_equil + strain_sample, up to strain_max when target_rel_error > 0) / (gamma_dot dt);"
       " the preparation before shear is not counted)\n",
       t["to_compute"].get<std::size_t>(), t["to_create"].get<std::size_t>(), range(t["particle_steps"], "{:.3g}"),

@@ -5,6 +5,11 @@ jamflow_test(campaign_unit_tests
   LIBS jamflow_campaign jamflow_sim jamflow_hdf5 fmt::fmt
   LABELS campaign
   TIMEOUT 120)
+# `jamflow plan`'s per-run speed model (table, done-run scaling, core-hours).
+jamflow_test(campaign_plan_speed_tests
+  SOURCES test_plan_speed.cpp
+  LIBS jamflow_campaign jamflow_sim fmt::fmt
+  LABELS campaign)
 jamflow_test(campaign_command_tests
   SOURCES test_commands.cpp
   LIBS jamflow_campaign jamflow_sim fmt::fmt

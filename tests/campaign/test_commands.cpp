@@ -137,7 +137,7 @@ TEST(Commands, RunPlanStatusTableAndRerunComputesNothing) {
 
   plan = run_command(cmd("plan " + camp + " --workspace " + ws));
   EXPECT_NE(plan.out.find("4 runs, 0 to create, 4 present (4 done)"), std::string::npos) << plan.out;
-  EXPECT_NE(plan.out.find("measured: median over 4 done run(s)"), std::string::npos) << plan.out;
+  EXPECT_NE(plan.out.find("measured: the table scaled by 4 done run(s)"), std::string::npos) << plan.out;
 
   auto st = run_command(cmd("status --json --workspace " + ws));
   ASSERT_EQ(st.exit_code, 0) << st.err;

@@ -1,0 +1,59 @@
+#include "campaign/plan_speed.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+namespace jamflow::campaign {
+namespace {
+
+// bench_engine --whole-run, 2026-12-12 17:47 UTC, load 0.44 (README "Speed"), one thread,
+// N = 2401: mono φ = 0.50 1.77e8, bi φ = 0.80 1.50e8, bi φ = 0.84 4.39e7 (contacts: Z 0.21 →
+// 2.06). The dispersity matters through φ alone here: what costs is the contacts per particle.
+constexpr std::array<std::array<double, 2>, 3> by_phi = {{{0.50, 1.77e8}, {0.80, 1.50e8}, {0.84, 4.39e7}}};
+// Rate at N relative to N = 2401 (bi φ = 0.80): 1.23e8 at 20000 (0.82), 7.83e7 at 200 000 (0.52,
+// memory-bound). Below 2401 there is no measurement: taken as 2401.
+constexpr std::array<std::array<double, 2>, 3> by_N = {{{2401, 1.0}, {20000, 1.23 / 1.50}, {200000, 0.783 / 1.50}}};
+
+/// Piecewise-linear interpolation of log y in x (clamped), x increasing.
+template <std::size_t K>
+double log_interp(const std::array<std::array<double, 2>, K>& t, double x) {
+  if (x <= t.front()[0]) return t.front()[1];
+  if (x >= t.back()[0]) return t.back()[1];
+  std::size_t k = 1;
+  while (t[k][0] < x) ++k;
+  if (t[k][0] == x) return t[k][1];  // a measured point exactly, not through exp(log)
+  const double w = (x - t[k - 1][0]) / (t[k][0] - t[k - 1][0]);
+  return std::exp((1 - w) * std::log(t[k - 1][1]) + w * std::log(t[k][1]));
+}
+
+}  // namespace
+
+double table_speed(double phi, double N) {
+  std::array<std::array<double, 2>, 3> logN = by_N;
+  for (auto& row : logN) row[0] = std::log(row[0]);
+  return log_interp(by_phi, phi) * log_interp(logN, std::log(std::max(N, 1.0)));
+}
+
+double SpeedModel::speed(double phi, double N) const {
+  if (samples.empty()) return table_speed(phi, N);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const SpeedSample& s : samples) nearest = std::min(nearest, std::abs(s.phi - phi));
+  std::vector<double> ratios;
+  for (const SpeedSample& s : samples)
+    if (std::abs(s.phi - phi) <= nearest + 1e-12) ratios.push_back(s.rate / table_speed(s.phi, s.N));
+  std::nth_element(ratios.begin(), ratios.begin() + static_cast<long>(ratios.size() / 2), ratios.end());
+  return table_speed(phi, N) * ratios[ratios.size() / 2];
+}
+
+std::string SpeedModel::source() const {
+  if (samples.empty())
+    return "assumed: bench_engine's single-core table against phi and N (no done run in the workspace to measure it from)";
+  return fmt::format("measured: the table scaled by {} done run(s) in the workspace, per run from those of the nearest phi",
+                     samples.size());
+}
+
+}  // namespace jamflow::campaign

@@ -1,0 +1,65 @@
+// `jamflow plan`'s per-run speed model (campaign/plan_speed.hpp): the built-in table against φ
+// and N, its scaling by the workspace's done runs of the nearest φ, and the plan's core-hours
+// as the sum over runs of particle-steps / that run's speed. Counted, not timed.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "campaign/campaign.hpp"
+#include "campaign/plan_speed.hpp"
+#include "sim/engine.hpp"
+#include "test_support.hpp"
+
+using namespace jamflow::campaign;
+using namespace jamflow::testing;
+
+TEST(PlanSpeed, TableAtItsPointsBetweenAndBeyond) {
+  EXPECT_DOUBLE_EQ(table_speed(0.50, 2401), 1.77e8);
+  EXPECT_DOUBLE_EQ(table_speed(0.80, 2401), 1.50e8);
+  EXPECT_DOUBLE_EQ(table_speed(0.84, 2401), 4.39e7);
+  EXPECT_NEAR(table_speed(0.82, 2401), std::sqrt(1.50e8 * 4.39e7), 1e-6 * 8e7);  // log-linear in φ
+  EXPECT_NEAR(table_speed(0.80, 20000), 1.23e8, 1e-6 * 1.23e8);
+  EXPECT_NEAR(table_speed(0.80, 200000), 7.83e7, 1e-6 * 7.83e7);
+  EXPECT_NEAR(table_speed(0.84, 20000), 4.39e7 * 1.23 / 1.50, 1e-6 * 4e7);  // φ and N factorise
+  EXPECT_DOUBLE_EQ(table_speed(0.30, 2401), 1.77e8);  // clamped at the ends
+  EXPECT_DOUBLE_EQ(table_speed(0.90, 2401), 4.39e7);
+  EXPECT_DOUBLE_EQ(table_speed(0.80, 128), 1.50e8);
+  EXPECT_NE(SpeedModel{}.source().find("assumed"), std::string::npos);
+}
+
+// Done runs at φ = 0.80 measured 2× the table, at 0.84 0.5× (another machine, other Δt): each
+// new run takes the ratio of the done runs of its nearest φ (the median over them).
+TEST(PlanSpeed, DoneRunsScaleTheTableAtTheNearestPhi) {
+  SpeedModel m;
+  m.samples = {{0.80, 2401, 3.0e8}, {0.80, 20000, 2 * 1.23e8}, {0.80, 2401, 9e9},  // an outlier: the median ignores it
+               {0.84, 2401, 0.5 * 4.39e7}};
+  EXPECT_NEAR(m.speed(0.80, 2401), 3.0e8, 1);
+  EXPECT_NEAR(m.speed(0.81, 8000), 2 * table_speed(0.81, 8000), 1);
+  EXPECT_NEAR(m.speed(0.84, 8000), 0.5 * table_speed(0.84, 8000), 1);
+  EXPECT_NEAR(m.speed(0.90, 2401), 0.5 * 4.39e7, 1);
+  EXPECT_NE(m.source().find("measured"), std::string::npos);
+  EXPECT_NE(m.source().find("4 done run(s)"), std::string::npos);
+}
+
+// A campaign over φ = 0.80 and 0.84 without a workspace: its core-hours are the table's, run by
+// run, and not those of one speed for both (the 0.84 run costs 3.4× the 0.80 one).
+TEST(PlanSpeed, PlanCoreHoursAreTheSumOverRunsOfTheirOwnSpeed) {
+  ScratchDir d;
+  write_text(d / "c.json", R"({"name": "mix", "base": {"N": 2401, "strain_equil": 1, "strain_sample": 3, "tau_c": 1.11e-3},
+    "sweep": {"product": [{"phi": [0.80, 0.84]}]}})");
+  const nlohmann::json plan = plan_json(load_campaigns(d / "c.json"), d / "ws");
+  double expected = 0, steps = 0;
+  for (const double phi : {0.80, 0.84}) {
+    nlohmann::json p = {{"N", 2401}, {"phi", phi}, {"tau_c", 1.11e-3}};
+    const jamflow::sim::Parameters q = jamflow::sim::parameters_from_json(p);
+    const double s = 2401 * std::ceil(4 / (jamflow::sim::derive(q).gamma_dot * q.dt));
+    steps += s;
+    expected += s / table_speed(phi, 2401) / 3600;
+  }
+  EXPECT_NEAR(plan["total"]["particle_steps"][0].get<double>(), steps, 1e-9 * steps);
+  EXPECT_NEAR(plan["total"]["core_hours"][0].get<double>(), expected, 1e-9 * expected);
+  EXPECT_NEAR(plan["campaigns"][0]["core_hours"][0].get<double>(), expected, 1e-9 * expected);
+  EXPECT_NEAR(plan["total"]["particle_steps_per_s"].get<double>(), steps / (expected * 3600), 1e-6 * 1e8);
+  EXPECT_NE(plan["total"]["speed_source"].get<std::string>().find("assumed"), std::string::npos);
+}
