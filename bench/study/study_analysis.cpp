@@ -161,7 +161,7 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
                       s.err_run, rel_run, s.sd / std::abs(s.mean), b.rel, b.rel_err, t.rel, t.rel_err, total, s.chi2, s.n - 1, c.cpu_s,
                       c.particle_steps, c.strain_sampled);
         knobs << line;
-        if (std::isfinite(total) && g.name != "threads" && g.name != "stiff_dt" && g.name != "adaptive" &&
+        if (std::isfinite(total) && g.name != "threads" && g.name != "stiff_dt" && g.name != "adaptive" && g.name != "adaptive_fixed" &&
             g.name != "windows")
           pareto << c.state << ',' << obs << ',' << g.name << ',' << c.value << ',' << c.cpu_s << ','
                  << c.particle_steps << ',' << total << ",0\n";
@@ -278,65 +278,8 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
   void write_pareto_front(const std::filesystem::path&);
   write_pareto_front(dir / "pareto.csv");
 
-  // Adaptive stop against a fixed strain. A run's worst relative error falls as c / √strain;
-  // a fixed strain that reaches the target for every seed needs (c_max / target)².
-  std::ofstream ad(dir / "adaptive.csv");
-  ad << "state,target,adaptive_runs,adaptive_strain_mean,adaptive_strain_max,adaptive_cpu_s,adaptive_worst_rel_max,"
-        "fixed_c_median,fixed_c_max,fixed_strain_median,fixed_strain_max,fixed_cpu_s_median,fixed_cpu_s_max\n";
-  md << "\n#### adaptive stop (target " << plan.adaptive_target << ") against fixed strain\n\n"
-     << "| state | adaptive runs that reached it | adaptive: sampled strain mean (max) | CPU s/run | "
-        "fixed strain for the median (every) seed | CPU s/run |\n|---|---|---|---|---|---|\n";
-  double sum_ad = 0, sum_fixed_all = 0, strain_fixed_all = 0;
-  std::map<std::string, std::pair<double, double>> cost_line;  // state → (a, b): cpu = a + b · strain
-  for (const StatePoint& st : plan.states) {
-    std::vector<double> cs, xs, ys;
-    for (const auto& [k, c] : cells)
-      if (c.group == "sampling" && c.state == st.name)
-        for (const RunRecord* r : c.runs) {
-          xs.push_back(plan.strain_equil + r->strain_sampled);
-          ys.push_back(r->cpu_s);
-          // Short runs' bars are too small (χ²/dof ≫ 1 below strain 2): take c from the long ones.
-          if (2 * c.value < group_named("sampling").reference_value) continue;
-          cs.push_back(r->worst_rel_error * std::sqrt(r->strain_sampled));
-        }
-    const Cell* a = nullptr;
-    for (const auto& [k, c] : cells)
-      if (c.group == "adaptive" && c.state == st.name) a = &c;
-    if (cs.size() < 2 || !a) continue;
-    // Least-squares cost line: the intercept is the preparation, the slope the cost per strain.
-    double mx = 0, my = 0, sxy = 0, sxx = 0;
-    for (std::size_t i = 0; i < xs.size(); ++i) mx += xs[i] / xs.size(), my += ys[i] / xs.size();
-    for (std::size_t i = 0; i < xs.size(); ++i) sxy += (xs[i] - mx) * (ys[i] - my), sxx += (xs[i] - mx) * (xs[i] - mx);
-    const double slope = sxx > 0 ? sxy / sxx : my / mx, icpt = my - slope * mx;
-    cost_line[st.name] = {icpt, slope};
-    std::sort(cs.begin(), cs.end());
-    const double c_med = cs[cs.size() / 2], c_max = cs.back(), tgt = plan.adaptive_target;
-    const double s_med = std::pow(c_med / tgt, 2), s_max = std::pow(c_max / tgt, 2);
-    const double cpu_med = icpt + slope * (plan.strain_equil + s_med), cpu_max = icpt + slope * (plan.strain_equil + s_max);
-    double s_mean = 0, s_top = 0;
-    int reached = 0;  // the others stopped at strain_max with their error still above the target
-    for (const RunRecord* r : a->runs) {
-      s_mean += r->strain_sampled / a->runs.size(), s_top = std::max(s_top, r->strain_sampled);
-      reached += r->worst_rel_error <= tgt;
-    }
-    ad << st.name << ',' << tgt << ',' << a->runs.size() << ',' << s_mean << ',' << s_top << ',' << a->cpu_s << ','
-       << a->worst_rel << ',' << c_med << ',' << c_max << ',' << s_med << ',' << s_max << ',' << cpu_med << ','
-       << cpu_max << '\n';
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "| %s | %d of %zu | %.2f (%.2f) | %.3g | %.2f (%.2f) | %.3g (%.3g) |\n", st.name.c_str(),
-                  reached, a->runs.size(), s_mean, s_top, a->cpu_s, s_med, s_max, cpu_med, cpu_max);
-    md << buf;
-    sum_ad += a->cpu_s;
-    strain_fixed_all = std::max(strain_fixed_all, s_max);
-  }
-  // One fixed strain for every state point must be that of the hardest one.
-  for (const auto& [name, line] : cost_line) sum_fixed_all += line.first + line.second * (plan.strain_equil + strain_fixed_all);
-  ad << "all,," << cost_line.size() << ",,,," << sum_ad << ",,,,," << strain_fixed_all << ",," << sum_fixed_all << '\n';
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "| all states, one fixed strain | | | %.3g (sum) | %.2f | %.3g (sum) |\n", sum_ad,
-                strain_fixed_all, sum_fixed_all);
-  md << buf;
-  std::fprintf(stdout, "wrote %s/{knobs,errorbars,pareto,adaptive}.csv and tables.md (%zu runs)\n", dir.c_str(),
+  analyse_adaptive(plan, runs, dir, md);
+  std::fprintf(stdout, "wrote %s/{knobs,errorbars,pareto,adaptive,adaptive_seeds}.csv and tables.md (%zu runs)\n", dir.c_str(),
                runs.size());
 }
 

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <map>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -33,5 +34,8 @@ inline const std::vector<std::string> recorded_observables = {"P_star", "eta_sta
 
 /// Writes knobs.csv, errorbars.csv, pareto.csv, adaptive.csv into `dir` and prints a digest.
 void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, const std::filesystem::path& dir);
+/// The adaptive comparison (study_adaptive.cpp): adaptive.csv, adaptive_seeds.csv and its tables.
+void analyse_adaptive(const Plan& plan, const std::map<std::string, RunRecord>& runs, const std::filesystem::path& dir,
+                      std::ostream& md);
 
 }  // namespace jamflow::study

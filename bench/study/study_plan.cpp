@@ -31,6 +31,12 @@ struct Scale {
   double threads_equil, threads_sample;
   double adaptive_target, adaptive_max;
   int adaptive_seeds;
+  /// Transient of the adaptive group and its fixed-strain runs at mono e = 0.99, where T relaxes
+  /// from ~4 % above its steady value over a strain of ~10 (bench/study/correlation), and the
+  /// fixed sampled strains the adaptive runs are compared with (the longest gives the c of
+  /// error ≈ c / √strain: the strain-4 and -8 sampling runs are too short for mono T's τ_int ≈ 2).
+  double adaptive_equil_mono;
+  std::vector<double> adaptive_fixed;
   int stiff_N;                      ///< τ_c* = 1.11e-4 Δt scan
   double stiff_equil, stiff_sample;
   int stiff_seeds;
@@ -45,12 +51,12 @@ struct Scale {
 Scale scale_named(const std::string& name) {
   if (name == "small")
     return {256, 0.5, 1.0, 2, {{128, 2}, {256, 2}, {512, 2}}, {0, 0.5}, 1.0, 2, {0.5, 1.0}, 3,
-            {0.2, 0.4}, 0.5, 1, 1024, 0.2, 0.5, 0.05, 4, 2, 128, 0.2, 0.3, 1, {"bi_phi0.80_e0.9"},
+            {0.2, 0.4}, 0.5, 1, 1024, 0.2, 0.5, 0.05, 4, 2, 0.5, {1.0, 2.0}, 128, 0.2, 0.3, 1, {"bi_phi0.80_e0.9"},
             {0.5, 1.5}, 1.0, {"mono_phi0.50_e0.99"}};
   if (name == "full")
     return {2401, 2.0, 8.0, 3, {{256, 8}, {1024, 4}, {2401, 3}, {8000, 2}, {20000, 1}},
             {0, 0.5, 1, 2, 4}, 4.0, 3, {0.5, 1, 2, 4, 8}, 6, {0.1, 0.2, 0.3, 0.5}, 4.0, 2,
-            20000, 1.0, 2.0, 0.01, 16.0, 6, 512, 1.0, 2.0, 2, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"},
+            20000, 1.0, 2.0, 0.01, 250.0, 6, 12.0, {16.0, 64.0}, 512, 1.0, 2.0, 2, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"},
             {2, 10, 18, 26, 34, 42}, 8.0, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"}};
   throw std::invalid_argument("scale must be small or full, not " + name);
 }
@@ -122,8 +128,9 @@ Plan make_plan(const std::string& scale) {
   Group transient{"transient", "strain_equil", "", sc.equils.back(), {}};
   Group sampling{"sampling", "strain_sample", "", sc.samples.back(), {}};
   Group skin{"skin", "skin", "", 0.2, {}}, threads{"threads", "threads", "", 1, {}};
-  // The adaptive runs' bias is against the longest fixed sampling of the same base.
-  Group adaptive{"adaptive", "target_rel_error", "sampling", sc.samples.back(), {}};
+  // The adaptive runs' bias is against the longest fixed sampling of the same transient.
+  Group adaptive{"adaptive", "target_rel_error", "adaptive_fixed", sc.adaptive_fixed.back(), {}};
+  Group adaptive_fixed{"adaptive_fixed", "strain_sample", "", sc.adaptive_fixed.back(), {}};
   Group stiff{"stiff_dt", "dt", "", 0.02, {}};
   Group windows{"windows", "strain_equil", "", sc.window_starts.back(), {}};
   for (const StatePoint& s : state_points) {
@@ -166,13 +173,21 @@ Plan make_plan(const std::string& scale) {
         p["strain_sample"] = sc.skin_sample;
         b.add(skin, s, p);
       }
+    const double adaptive_equil = s.dispersity == "mono" ? sc.adaptive_equil_mono : sc.equil;
     for (int seed = 1; seed <= sc.adaptive_seeds; ++seed) {
       // The minimum sampled strain is one adaptive check, so the error bar alone decides.
       auto p = base_params(sc, seed);
+      p["strain_equil"] = adaptive_equil;
       p["strain_sample"] = 0.5;
       p["strain_max"] = sc.adaptive_max;
       p["target_rel_error"] = sc.adaptive_target;
       b.add(adaptive, s, p);
+      for (const double v : sc.adaptive_fixed) {
+        auto q = base_params(sc, seed);
+        q["strain_equil"] = adaptive_equil;
+        q["strain_sample"] = v;
+        b.add(adaptive_fixed, s, q);
+      }
     }
     if (s.name == "bi_phi0.80_e0.9")
       for (const int t : {1, 2}) {
@@ -202,7 +217,7 @@ Plan make_plan(const std::string& scale) {
         b.add(windows, s, p);
       }
   }
-  b.plan.groups = {dt, dt_discrete, N, transient, sampling, skin, threads, adaptive, stiff, windows};
+  b.plan.groups = {dt, dt_discrete, N, transient, sampling, skin, threads, adaptive, adaptive_fixed, stiff, windows};
   // Longest first, so two workers finish together.
   std::stable_sort(b.plan.jobs.begin(), b.plan.jobs.end(),
                    [](const Job& a, const Job& c) { return a.estimated_cpu_s > c.estimated_cpu_s; });
