@@ -99,7 +99,9 @@ struct Row {
   const auto w0 = std::chrono::steady_clock::now();
   for (long long k = 1; k <= steps; ++k) {
     const bool sample = k % p.sample_every == 0;
-    const PairSums sums = velocity_verlet_step(s, law, p.dt, sample, true);
+    // As run() does: the second half kick left to the next step unless the velocities are read.
+    const PairSums sums =
+        velocity_verlet_step(s, law, p.dt, sample, true, sample ? StepEnd::velocities : StepEnd::kick_pending);
     sampler.new_contacts += sums.new_contacts;
     if (sums.worst_overlap > max_overlap_ratio) std::fprintf(stderr, "overlap failure at step %lld\n", k);
     if (sample) {
@@ -108,6 +110,7 @@ struct Row {
       Zsum += 2.0 * static_cast<double>(sums.contacts) / s.N, ++nZ;
     }
   }
+  complete_kick(s);
   const double cpu = cpu_seconds() - c0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   const double ps = static_cast<double>(steps) * s.N;

@@ -16,12 +16,62 @@
 namespace jamflow::sim {
 namespace {
 
-/// Half kick and drift of particles [begin, end); returns the largest squared non-affine
-/// displacement since the build. Also zeroes the forces just used (the pair loop adds into
-/// them: no separate memset pass) and writes the interleaved positions the pair loop reads.
-/// Vectorised: __restrict plus an explicit simd max reduction; an AVX clone where the CPU has
-/// it (no FMA: the same IEEE operations, so the same bits on every machine).
-JAMFLOW_KICK_CLONES double kick_drift(State& s, double dt, int begin, int end) {
+/// Adds the force buffers of chunks 1 … chunks−1 into fx, fy for particles [begin, end), in
+/// chunk order, and zeroes them for the next evaluation.
+JAMFLOW_KICK_CLONES void add_buffers(State& s, int chunks, int begin, int end) {
+  const std::size_t n = static_cast<std::size_t>(s.N);
+  double* __restrict fx = s.fx.data();
+  double* __restrict fy = s.fy.data();
+  for (int c = 1; c < chunks; ++c) {
+    double* __restrict bx = s.thread_fx.data() + (c - 1) * n;
+    double* __restrict by = s.thread_fy.data() + (c - 1) * n;
+#pragma omp simd
+    for (int k = begin; k < end; ++k) {
+      fx[k] += bx[k];
+      fy[k] += by[k];
+      bx[k] = 0;
+      by[k] = 0;
+    }
+  }
+}
+
+/// The same for a split evaluation (pair_forces_chunk with buffers): only the shared
+/// particles have anything in the buffers.
+void add_shared(State& s, int chunks, int begin, int end) {
+  const std::size_t n = static_cast<std::size_t>(s.N);
+  const std::vector<std::int32_t>& shared = s.list.shared;
+  const auto first = std::lower_bound(shared.begin(), shared.end(), begin);
+  const auto last = std::lower_bound(first, shared.end(), end);
+  for (auto it = first; it != last; ++it) {
+    const std::size_t k = static_cast<std::size_t>(*it);
+    for (int c = 1; c < chunks; ++c) {
+      double& bx = s.thread_fx[(c - 1) * n + k];
+      double& by = s.thread_fy[(c - 1) * n + k];
+      s.fx[k] += bx;
+      s.fy[k] += by;
+      bx = 0;
+      by = 0;
+    }
+  }
+}
+
+/// Split evaluations for up to 254 chunks (the owner byte); beyond, every chunk > 0 writes
+/// its whole force into its buffer.
+bool split_forces(int chunks) { return chunks > 1 && chunks <= 254; }
+
+void add_chunk_forces(State& s, int chunks, int begin, int end) {
+  if (split_forces(chunks)) add_shared(s, chunks, begin, end);
+  else add_buffers(s, chunks, begin, end);
+}
+
+/// Half kick and drift of particles [begin, end), after the last step's pending half kick
+/// with h_prev when h_prev != 0 (two adds, as two separate kicks do: the same bits). Returns
+/// the largest squared non-affine displacement since the build. Also zeroes the forces just
+/// used (the pair loop adds into them: no separate memset pass) and writes the interleaved
+/// positions the pair loop reads. Vectorised: __restrict plus an explicit simd max reduction;
+/// an AVX clone where the CPU has it (no FMA: the same IEEE operations, so the same bits on
+/// every machine).
+JAMFLOW_KICK_CLONES double kick_drift(State& s, double h_prev, double dt, int begin, int end) {
   const double h = 0.5 * dt, g = s.gamma_dot;
   double* __restrict x = s.x.data();
   double* __restrict y = s.y.data();
@@ -33,6 +83,26 @@ JAMFLOW_KICK_CLONES double kick_drift(State& s, double dt, int begin, int end) {
   double* __restrict uy = s.uy.data();
   double* __restrict xy = s.xy.data();
   double drift2 = 0;
+  // Two copies of the loop (the pending kick's branch outside): one pass over the arrays either way.
+  if (h_prev != 0) {
+#pragma omp simd reduction(max : drift2)
+    for (int k = begin; k < end; ++k) {
+      vx[k] += h_prev * fx[k];
+      vy[k] += h_prev * fy[k];
+      vx[k] += h * fx[k];
+      vy[k] += h * fy[k];
+      fx[k] = 0;
+      fy[k] = 0;
+      ux[k] += (vx[k] - g * y[k]) * dt;
+      uy[k] += vy[k] * dt;
+      x[k] += vx[k] * dt;
+      y[k] += vy[k] * dt;
+      xy[2 * k] = x[k];
+      xy[2 * k + 1] = y[k];
+      drift2 = std::max(drift2, ux[k] * ux[k] + uy[k] * uy[k]);
+    }
+    return drift2;
+  }
 #pragma omp simd reduction(max : drift2)
   for (int k = begin; k < end; ++k) {
     vx[k] += h * fx[k];
@@ -51,26 +121,13 @@ JAMFLOW_KICK_CLONES double kick_drift(State& s, double dt, int begin, int end) {
   return drift2;
 }
 
-/// Second half kick of particles [begin, end), after adding the force buffers of chunks
-/// 1 … chunks−1 into fx, fy in chunk order (and zeroing them for the next step).
-JAMFLOW_KICK_CLONES void reduce_kick(State& s, double dt, int chunks, int begin, int end) {
-  const double h = 0.5 * dt;
-  const std::size_t n = static_cast<std::size_t>(s.N);
+/// Second half kick (h = Δt/2) of particles [begin, end), after adding the force buffers.
+JAMFLOW_KICK_CLONES void reduce_kick(State& s, double h, int chunks, int begin, int end) {
+  add_chunk_forces(s, chunks, begin, end);
   double* __restrict vx = s.vx.data();
   double* __restrict vy = s.vy.data();
-  double* __restrict fx = s.fx.data();
-  double* __restrict fy = s.fy.data();
-  for (int c = 1; c < chunks; ++c) {
-    double* __restrict bx = s.thread_fx.data() + (c - 1) * n;
-    double* __restrict by = s.thread_fy.data() + (c - 1) * n;
-#pragma omp simd
-    for (int k = begin; k < end; ++k) {
-      fx[k] += bx[k];
-      fy[k] += by[k];
-      bx[k] = 0;
-      by[k] = 0;
-    }
-  }
+  const double* __restrict fx = s.fx.data();
+  const double* __restrict fy = s.fy.data();
 #pragma omp simd
   for (int k = begin; k < end; ++k) {
     vx[k] += h * fx[k];
@@ -78,75 +135,152 @@ JAMFLOW_KICK_CLONES void reduce_kick(State& s, double dt, int chunks, int begin,
   }
 }
 
-/// Between drift and forces (one thread): the Lees–Edwards offset and the list criterion.
-/// True when the list must be rebuilt.
-bool advance_box(State& s, double dt, double drift2) {
+/// The box update that follows a step's drift (offset, strain and drift maximum since the
+/// build, rebuild test), computed without changing the state: every thread of the team takes
+/// it from the same data, so no thread waits for one to decide; commit() writes it back.
+struct BoxStep {
+  double offset, strain, max_drift2;
+  long long wraps;
+  bool rebuild;
+};
+
+BoxStep box_step(const State& s, double dt, double drift2) {
   // No wrapping here: between builds the list's image codes carry the boundary crossings.
-  s.offset = advance_offset(s.offset, s.gamma_dot, s.L, dt, &s.list.offset_wraps);
-  s.list.strain_since_build += s.gamma_dot * dt;
-  s.list.max_drift2 = std::max(s.list.max_drift2, drift2);
-  return needs_rebuild(s.list);
+  BoxStep b{0, s.list.strain_since_build + s.gamma_dot * dt, std::max(s.list.max_drift2, drift2),
+            s.list.offset_wraps, false};
+  b.offset = advance_offset(s.offset, s.gamma_dot, s.L, dt, &b.wraps);
+  b.rebuild = needs_rebuild(b.max_drift2, b.strain, s.list.sigma_max, s.list.skin);
+  return b;
 }
 
-/// After a rebuild (which moved particles back into the box and re-sorted them) and before
-/// the forces (one thread): the interleaved positions, the contact stamp.
-void before_forces(State& s, bool rebuilt, bool track) {
-  if (rebuilt) pack_positions(s);
+void commit(State& s, const BoxStep& b) {
+  s.offset = b.offset;
+  s.list.offset_wraps = b.wraps;
+  s.list.strain_since_build = b.strain;
+  s.list.max_drift2 = b.max_drift2;
+}
+
+/// The pending half kick's h for the next kick_drift (0: none), consumed.
+double take_pending(State& s, int chunks) {
+  if (s.kick_pending && s.pending_chunks != chunks) complete_kick(s);  // the thread count changed
+  if (!s.kick_pending) return 0;
+  s.kick_pending = false;
+  return s.pending_half_dt;
+}
+
+void leave_pending(State& s, double dt, int chunks) {
+  s.kick_pending = true;
+  s.pending_chunks = chunks;
+  s.pending_half_dt = 0.5 * dt;
+}
+
+PairSums serial_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track, StepEnd end) {
+  const int n = s.N;
+  const BoxStep b = box_step(s, dt, kick_drift(s, take_pending(s, 1), dt, 0, n));
+  commit(s, b);
+  if (b.rebuild) {
+    BuildScratch scratch;
+    build_neighbour_list_in_team(s, scratch);
+    pack_positions(s);
+  }
   if (track) s.list.begin_tracked_evaluation();
+  const PairSums sums = pair_forces_chunk(s, pair_step(s, law.zeta, virial, track), 0, 1, s.fx.data(), s.fy.data());
+  if (end == StepEnd::kick_pending) leave_pending(s, dt, 1);
+  else reduce_kick(s, 0.5 * dt, 1, 0, n);
+  return sums;
 }
 
 }  // namespace
 
-PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track) {
+PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track, StepEnd end) {
   const int n = s.N, chunks = std::max(1, s.threads);
   if (s.xy.size() != 2 * static_cast<std::size_t>(n)) s.xy.resize(2 * static_cast<std::size_t>(n));
-  BuildScratch scratch;  // shared by the team when the list is rebuilt
-  if (chunks == 1) {
-    const bool rebuild = advance_box(s, dt, kick_drift(s, dt, 0, n));
-    if (rebuild) build_neighbour_list_in_team(s, scratch);
-    before_forces(s, rebuild, track);
-    const PairSums sums = pair_forces_chunk(s, law.zeta, virial, track, 0, 1, s.fx.data(), s.fy.data());
-    reduce_kick(s, dt, 1, 0, n);
-    return sums;
-  }
+  if (chunks == 1) return serial_step(s, law, dt, virial, track, end);
   // One parallel region per step; chunk c of the particles and of the list is always chunk c
-  // (whatever thread runs it), and its forces go to buffer c, added in chunk order: the
-  // result is bit-identical for a given thread count. The drift maximum is exact in any order,
-  // and the list built by the team is the serial one.
-  reserve_thread_buffers(s, chunks);
-  const std::size_t N = static_cast<std::size_t>(n);
+  // (whatever thread runs it). Chunk 0 adds into fx, fy; chunk c > 0 too for the particles
+  // only its pairs touch, and into buffer c for those shared with other chunks (a few per
+  // cent, along the cuts of the list), added in chunk order: the result is bit-identical for
+  // a given thread count, and no pass over N-sized buffers is needed. The drift maximum is
+  // exact in any order, and the list built by the team is the serial one.
+  const bool split = split_forces(chunks);
+  if (split && !force_owners_current(s, chunks)) {  // a list built outside a step, or another count
+    complete_kick(s);  // with the owners its buffers were filled with
+    assign_force_owners(s, chunks);
+  }
+  const double h_prev = take_pending(s, chunks);
+  reserve_thread_buffers(s, chunks);  // keeps the buffers of a pending kick (same size)
   std::vector<double> drift(chunks, 0.0);
   std::vector<PairSums> part(chunks);
-  bool rebuild = false;
+  bool committed = false;
+  BuildScratch scratch;  // shared by the team when the list is rebuilt
 #pragma omp parallel num_threads(chunks)
   {
 #pragma omp for schedule(static, 1)
-    for (int c = 0; c < chunks; ++c) drift[c] = kick_drift(s, dt, n * c / chunks, n * (c + 1) / chunks);
-    // Barriers cost microseconds on these VMs, so a step has only the ones it needs: after the
-    // drift, after the box update (+ the build's own when it rebuilds), after the pairs, and
-    // the region's end.
-#pragma omp single
-    {
-      rebuild = advance_box(s, dt, *std::max_element(drift.begin(), drift.end()));
-      if (!rebuild) before_forces(s, false, track);
-    }
-    if (rebuild) {  // the same branch on every thread: `rebuild` was set before the barrier
-      build_neighbour_list_in_team(s, scratch);
-#pragma omp single
-      before_forces(s, true, track);
-    }
-#pragma omp for schedule(static, 1)
     for (int c = 0; c < chunks; ++c) {
-      double* bx = c == 0 ? s.fx.data() : s.thread_fx.data() + (c - 1) * N;
-      double* by = c == 0 ? s.fy.data() : s.thread_fy.data() + (c - 1) * N;
-      part[c] = pair_forces_chunk(s, law.zeta, virial, track, c, chunks, bx, by);
+      const int begin = n * c / chunks, stop = n * (c + 1) / chunks;
+      if (h_prev != 0) add_chunk_forces(s, chunks, begin, stop);
+      drift[c] = kick_drift(s, h_prev, dt, begin, stop);
     }
+    // Barriers cost microseconds on these VMs, so a plain step has two: after the drift and
+    // the region's end (or three when the velocities are wanted). Every thread takes the box
+    // update itself; only a rebuild, or the contact stamps' wrap, changes the shared state
+    // inside the region, behind a barrier of its own.
+    const BoxStep b = box_step(s, dt, *std::max_element(drift.begin(), drift.end()));
+    const bool change = b.rebuild || (track && s.list.contact_stamp == 255);
+    if (change) {  // the same branch on every thread: b and the stamp come from the same data
+#pragma omp barrier
+#pragma omp single
+      {
+        commit(s, b);
+        committed = true;
+        if (!b.rebuild && track) s.list.begin_tracked_evaluation();
+      }
+      if (b.rebuild) {
+        build_neighbour_list_in_team(s, scratch);
+#pragma omp single
+        {
+          pack_positions(s);
+          if (split) assign_force_owners(s, chunks);
+          if (track) s.list.begin_tracked_evaluation();
+        }
+      }
+    }
+    const PairStep ps =
+        change ? pair_step(s, law.zeta, virial, track)
+               : PairStep{ImageTable(s.L, b.offset + static_cast<double>(b.wraps) * s.L, s.gamma_dot), law.zeta,
+                          static_cast<std::uint8_t>(s.list.contact_stamp + (track ? 1 : 0)), virial, track};
+    const std::size_t N = static_cast<std::size_t>(n);
+    auto pairs = [&](int c) {
+      double* bx = c == 0 ? nullptr : s.thread_fx.data() + (c - 1) * N;
+      double* by = c == 0 ? nullptr : s.thread_fy.data() + (c - 1) * N;
+      if (c == 0) part[c] = pair_forces_chunk(s, ps, c, chunks, s.fx.data(), s.fy.data());
+      else if (split) part[c] = pair_forces_chunk(s, ps, c, chunks, s.fx.data(), s.fy.data(), bx, by);
+      else part[c] = pair_forces_chunk(s, ps, c, chunks, bx, by);
+    };
+    if (end == StepEnd::kick_pending) {
 #pragma omp for schedule(static, 1) nowait
-    for (int c = 0; c < chunks; ++c) reduce_kick(s, dt, chunks, n * c / chunks, n * (c + 1) / chunks);
+      for (int c = 0; c < chunks; ++c) pairs(c);
+    } else {
+#pragma omp for schedule(static, 1)
+      for (int c = 0; c < chunks; ++c) pairs(c);
+#pragma omp for schedule(static, 1) nowait
+      for (int c = 0; c < chunks; ++c) reduce_kick(s, 0.5 * dt, chunks, n * c / chunks, n * (c + 1) / chunks);
+    }
   }
+  if (!committed) {  // the box update every thread took, written back once all have read the old one
+    commit(s, box_step(s, dt, *std::max_element(drift.begin(), drift.end())));
+    if (track) s.list.begin_tracked_evaluation();  // the stamp was below 255: just the next one
+  }
+  if (end == StepEnd::kick_pending) leave_pending(s, dt, chunks);
   PairSums sums = part[0];
   for (int c = 1; c < chunks; ++c) sums.add(part[c]);
   return sums;
+}
+
+void complete_kick(State& s) {
+  if (!s.kick_pending) return;
+  s.kick_pending = false;
+  reduce_kick(s, s.pending_half_dt, s.pending_chunks, 0, s.N);
 }
 
 PairSums initial_forces(State& s, const SpringDashpot& law, bool track) {

@@ -9,10 +9,22 @@
 
 namespace jamflow::sim {
 
+/// How a step ends. `velocities`: with the second half kick, so vx, vy are the step's end
+/// velocities. `kick_pending`: the second half kick is left to the next step's first pass
+/// (one pass over memory and one barrier fewer), done there as two separate adds
+/// v += h f, v += h f, so the bits are those of `velocities`; until then vx, vy are the
+/// half-step velocities (State::kick_pending), and complete_kick() gives the end ones.
+enum class StepEnd { velocities, kick_pending };
+
 /// One step: half kick, drift (with the non-affine displacement for the list criterion), the
 /// Lees–Edwards offset advanced by γ̇ L Δt, re-entry through the sheared boundary, list rebuild
-/// if needed, forces at the new positions, second half kick.
-PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track);
+/// if needed, forces at the new positions, second half kick (or left pending, see StepEnd).
+PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track,
+                              StepEnd end = StepEnd::velocities);
+
+/// Applies a pending second half kick (no-op otherwise): afterwards vx, vy, fx, fy are those
+/// of a step taken with StepEnd::velocities, bit for bit.
+void complete_kick(State& s);
 
 /// Forces at the current state (start of a run, or after the state was changed by hand).
 PairSums initial_forces(State& s, const SpringDashpot& law, bool track);

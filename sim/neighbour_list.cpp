@@ -17,13 +17,6 @@ std::uint64_t pair_key(std::int32_t a, std::int32_t b) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
 }
 
-template <class T>
-void permute(std::vector<T>& v, const std::vector<std::int32_t>& order) {
-  std::vector<T> out(v.size());
-  for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
-  v.swap(out);
-}
-
 struct CellGrid {
   int nx = 0, ny = 0;
   double w = 0;  // cell side (nx == ny: the box is square)
@@ -48,41 +41,59 @@ void set_pair_ranges(State& s) {
 
 namespace {
 
-/// Phase 1 (one thread): contacts by original number, wrap into the box, cell sort.
+/// Phase 1 (one thread): the contact range, the contacts before the rebuild by original
+/// particle number, the cell grid.
 void prepare_build(State& s, BuildScratch& b) {
   NeighbourList& list = s.list;
-  const double L = s.L;
   double dmax = 0;
   for (double d : s.diameter) dmax = std::max(dmax, d);
   list.sigma_max = dmax;
   b.range = dmax + list.skin;
-
-  // Contacts before the rebuild, by original particle number.
   b.touching.clear();
   for (std::size_t k = 0; k < list.i.size(); ++k)
     if (list.touching(k)) b.touching.push_back(pair_key(s.id[list.i[k]], s.id[list.j[k]]));
   std::sort(b.touching.begin(), b.touching.end());
-
-  // Back into the box: the image codes of the new list refer to these boxed positions.
-  for (int k = 0; k < s.N; ++k) wrap_into_box(s, k);
-
-  b.nx = static_cast<int>(std::floor(L / b.range));
+  b.nx = static_cast<int>(std::floor(s.L / b.range));
   b.use_cells = b.nx >= 3;
-  if (b.use_cells) {
-    CellGrid grid{b.nx, b.nx, L / b.nx};
-    b.w = grid.w;
-    const int ncell = grid.nx * grid.ny;
-    b.cell.resize(s.N);
-    std::vector<int> count(ncell + 1, 0);
-    for (int k = 0; k < s.N; ++k) ++count[(b.cell[k] = grid.cell_of(s.x[k], s.y[k], L)) + 1];
-    for (int c = 0; c < ncell; ++c) count[c + 1] += count[c];
-    b.cell_start = count;
-    std::vector<std::int32_t> order(s.N);
-    for (int k = 0; k < s.N; ++k) order[count[b.cell[k]]++] = k;  // stable counting sort
-    for (auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.fx, &s.fy, &s.diameter}) permute(*v, order);
-    permute(s.id, order);
-    permute(b.cell, order);
+  b.w = s.L / b.nx;
+  b.cell.resize(s.N);
+}
+
+/// Phase 2 (particles [k0, k1), any thread): back into the box (the image codes of the new
+/// list refer to these boxed positions), and each particle's cell.
+void box_and_cell(State& s, BuildScratch& b, int k0, int k1) {
+  const CellGrid grid{b.nx, b.nx, b.w};
+  for (int k = k0; k < k1; ++k) {
+    wrap_into_box(s, k);
+    if (b.use_cells) b.cell[k] = grid.cell_of(s.x[k], s.y[k], s.L);
   }
+}
+
+/// Phase 3 (one thread): a stable counting sort of the particles by cell.
+void sort_by_cell(const State& s, BuildScratch& b) {
+  const int ncell = b.nx * b.nx;
+  std::vector<int> count(ncell + 1, 0);
+  for (int k = 0; k < s.N; ++k) ++count[b.cell[k] + 1];
+  for (int c = 0; c < ncell; ++c) count[c + 1] += count[c];
+  b.cell_start = count;
+  b.order.resize(s.N);
+  for (int k = 0; k < s.N; ++k) b.order[count[b.cell[k]]++] = k;
+}
+
+/// Phase 4 (positions [k0, k1) of the new order, any thread): the arrays gathered into the
+/// new order (swapped in by swap_sorted).
+void gather_sorted(const State& s, BuildScratch& b, int k0, int k1) {
+  const std::vector<double>* from[] = {&s.x, &s.y, &s.vx, &s.vy, &s.fx, &s.fy, &s.diameter};
+  for (int a = 0; a < 7; ++a)
+    for (int k = k0; k < k1; ++k) b.sorted[a][k] = (*from[a])[b.order[k]];
+  for (int k = k0; k < k1; ++k) b.sorted_id[k] = s.id[b.order[k]], b.sorted_cell[k] = b.cell[b.order[k]];
+}
+
+void swap_sorted(State& s, BuildScratch& b) {
+  std::vector<double>* to[] = {&s.x, &s.y, &s.vx, &s.vy, &s.fx, &s.fy, &s.diameter};
+  for (int a = 0; a < 7; ++a) to[a]->swap(b.sorted[a]);
+  s.id.swap(b.sorted_id);
+  b.cell.swap(b.sorted_cell);
 }
 
 /// Phase 2 (any thread): the pairs (a, b > a) of particles a in [a0, a1), those seeing b
@@ -143,31 +154,44 @@ void scan_pairs(const State& s, const BuildScratch& b, int a0, int a1, BuildScra
   }
 }
 
-/// Phase 3 (one thread): the parts joined in chunk order (the same list for any number of
-/// chunks), pair ranges, contact flags carried over, drift accumulators reset.
-void finish_build(State& s, BuildScratch& b) {
+/// Phase 6 (one thread): where each part goes in the list (interior pairs of every part,
+/// then the image pairs: the same list for any number of chunks), and the list's size.
+void place_parts(State& s, BuildScratch& b) {
   NeighbourList& list = s.list;
-  list.i.clear(), list.j.clear();  // keeps the capacity: the list's size changes little between builds
-  for (const auto& part : b.parts) {
-    list.i.insert(list.i.end(), part.i.begin(), part.i.end());
-    list.j.insert(list.j.end(), part.j.begin(), part.j.end());
-  }
-  list.interior = list.i.size();
-  list.image.assign(list.interior, own_image);
-  for (const auto& part : b.parts) {
-    list.i.insert(list.i.end(), part.bi.begin(), part.bi.end());
-    list.j.insert(list.j.end(), part.bj.begin(), part.bj.end());
-    list.image.insert(list.image.end(), part.bcode.begin(), part.bcode.end());
-  }
-  // Capacity left from a longer list (e.g. of the preparation) is memory the run never uses.
-  if (list.i.capacity() > list.i.size() + list.i.size() / 4)
-    list.i.shrink_to_fit(), list.j.shrink_to_fit(), list.image.shrink_to_fit();
-  set_pair_ranges(s);
-  list.in_contact.assign(list.i.size(), 0);
-  if (!b.touching.empty())
-    for (std::size_t k = 0; k < list.i.size(); ++k)
-      if (std::binary_search(b.touching.begin(), b.touching.end(), pair_key(s.id[list.i[k]], s.id[list.j[k]])))
-        list.in_contact[k] = list.contact_stamp;
+  std::size_t at = 0;
+  for (auto& part : b.parts) part.at = at, at += part.i.size();
+  list.interior = at;
+  for (auto& part : b.parts) part.bat = at, at += part.bi.size();
+  // Capacity left from a longer list (e.g. of the preparation) is memory the run never uses;
+  // reserve first, or resize would double the capacity when the list grows.
+  auto fit = [at](auto& v) {
+    if (v.capacity() > at + at / 4) v = {};
+    v.reserve(at);
+    v.resize(at);
+  };
+  fit(list.i), fit(list.j), fit(list.image), fit(list.range2), fit(list.in_contact);
+}
+
+/// Phase 7 (part c, any thread): its pairs copied into place with their σ_ij² and the
+/// contact flags carried over from the old list.
+void copy_part(State& s, const BuildScratch& b, const BuildScratch::Part& part) {
+  NeighbourList& list = s.list;
+  auto put = [&](std::size_t k, std::int32_t i, std::int32_t j, std::uint8_t code) {
+    list.i[k] = i, list.j[k] = j, list.image[k] = code;
+    const double sigma = 0.5 * (s.diameter[i] + s.diameter[j]);  // as set_pair_ranges
+    list.range2[k] = sigma * sigma;
+    list.in_contact[k] = !b.touching.empty() && std::binary_search(b.touching.begin(), b.touching.end(),
+                                                                   pair_key(s.id[i], s.id[j]))
+                             ? list.contact_stamp
+                             : 0;
+  };
+  for (std::size_t k = 0; k < part.i.size(); ++k) put(part.at + k, part.i[k], part.j[k], own_image);
+  for (std::size_t k = 0; k < part.bi.size(); ++k) put(part.bat + k, part.bi[k], part.bj[k], part.bcode[k]);
+}
+
+/// Phase 8 (one thread): the drift accumulators reset.
+void finish_build(State& s) {
+  NeighbourList& list = s.list;
   std::fill(s.ux.begin(), s.ux.end(), 0.0);
   std::fill(s.uy.begin(), s.uy.end(), 0.0);
   list.strain_since_build = 0;
@@ -179,18 +203,37 @@ void finish_build(State& s, BuildScratch& b) {
 }  // namespace
 
 void build_neighbour_list_in_team(State& s, BuildScratch& b) {
+  // Every phase that touches each particle or pair once is cut into one chunk per thread;
+  // only the contact keys, the counting sort and the placing of the parts are serial.
 #pragma omp single
   {
     prepare_build(s, b);
     b.parts.resize(static_cast<std::size_t>(omp_get_num_threads()));
   }
   const int chunks = static_cast<int>(b.parts.size());
+  auto lo = [&](int c) { return static_cast<int>(static_cast<long long>(s.N) * c / chunks); };
 #pragma omp for schedule(static, 1)
-  for (int c = 0; c < chunks; ++c)
-    scan_pairs(s, b, static_cast<int>(static_cast<long long>(s.N) * c / chunks),
-               static_cast<int>(static_cast<long long>(s.N) * (c + 1) / chunks), b.parts[c]);
+  for (int c = 0; c < chunks; ++c) box_and_cell(s, b, lo(c), lo(c + 1));
+  if (b.use_cells) {
 #pragma omp single
-  finish_build(s, b);
+    {
+      sort_by_cell(s, b);
+      for (auto& v : b.sorted) v.resize(s.N);
+      b.sorted_id.resize(s.N), b.sorted_cell.resize(s.N);
+    }
+#pragma omp for schedule(static, 1)
+    for (int c = 0; c < chunks; ++c) gather_sorted(s, b, lo(c), lo(c + 1));
+#pragma omp single
+    swap_sorted(s, b);
+  }
+#pragma omp for schedule(static, 1)
+  for (int c = 0; c < chunks; ++c) scan_pairs(s, b, lo(c), lo(c + 1), b.parts[c]);
+#pragma omp single
+  place_parts(s, b);
+#pragma omp for schedule(static, 1)
+  for (int c = 0; c < chunks; ++c) copy_part(s, b, b.parts[c]);
+#pragma omp single
+  finish_build(s);
 }
 
 void build_neighbour_list(State& s) {

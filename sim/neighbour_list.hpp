@@ -24,11 +24,14 @@ struct BuildScratch {
   struct Part {
     std::vector<std::int32_t> i, j, bi, bj;
     std::vector<std::uint8_t> bcode;
+    std::size_t at = 0, bat = 0;  ///< where its interior and image pairs go in the list
   };
   double range = 0, w = 0;
   int nx = 0;
   bool use_cells = false;
-  std::vector<int> cell, cell_start;
+  std::vector<int> cell, cell_start, sorted_cell;
+  std::vector<std::int32_t> order, sorted_id;  ///< the cell sort: new position k holds old order[k]
+  std::vector<double> sorted[7];               ///< x, y, vx, vy, fx, fy, diameter in the new order
   std::vector<std::uint64_t> touching;
   std::vector<Part> parts;
 };
@@ -45,9 +48,12 @@ void set_pair_ranges(State& s);
 /// True when some pair outside the list could have come within contact range: with d the
 /// largest non-affine displacement since the build and Δγ the strain since the build,
 /// 2d + Δγ (σ_max + skin + 4d) >= skin (the affine term bounds Δγ |r_y| along the way).
+inline bool needs_rebuild(double max_drift2, double strain_since_build, double sigma_max, double skin) {
+  const double d = std::sqrt(max_drift2);
+  return 2 * d + strain_since_build * (sigma_max + skin + 4 * d) >= skin;
+}
 inline bool needs_rebuild(const NeighbourList& list) {
-  const double d = std::sqrt(list.max_drift2);
-  return 2 * d + list.strain_since_build * (list.sigma_max + list.skin + 4 * d) >= list.skin;
+  return needs_rebuild(list.max_drift2, list.strain_since_build, list.sigma_max, list.skin);
 }
 
 /// Every pair (i < j) with r_ij < σ_ij + extra by brute force over all images (tests).

@@ -4,6 +4,9 @@
 #include "sim/pair_forces.hpp"
 
 #include <algorithm>
+#include <vector>
+
+#include "sim/integrator.hpp"
 #include <cmath>
 
 #define JAMFLOW_PAIR_LOOP_NS pair_loop_base
@@ -13,7 +16,7 @@
 namespace jamflow::sim {
 #ifdef JAMFLOW_AVX_CLONES
 namespace pair_loop_avx {
-PairSums chunk_of_list(State& s, double zeta, bool virial, bool track, int c, int chunks, double* fx, double* fy);
+PairSums chunk_of_list(State& s, const PairStep& ps, int c, int chunks, double* fx, double* fy, double* bx, double* by);
 }
 #endif
 
@@ -22,13 +25,44 @@ void pack_positions(State& s) {
   for (int k = 0; k < s.N; ++k) s.xy[2 * k] = s.x[k], s.xy[2 * k + 1] = s.y[k];
 }
 
-PairSums pair_forces_chunk(State& s, double zeta, bool virial, bool track, int c, int chunks, double* fx,
-                           double* fy) {
+PairStep pair_step(const State& s, double zeta, bool virial, bool track) {
+  return {ImageTable(s.L, s.offset + static_cast<double>(s.list.offset_wraps) * s.L, s.gamma_dot), zeta,
+          s.list.contact_stamp, virial, track};
+}
+
+PairSums pair_forces_chunk(State& s, const PairStep& ps, int c, int chunks, double* fx, double* fy, double* bx,
+                           double* by) {
 #ifdef JAMFLOW_AVX_CLONES
   static const bool avx = __builtin_cpu_supports("avx");
-  if (avx) return pair_loop_avx::chunk_of_list(s, zeta, virial, track, c, chunks, fx, fy);
+  if (avx) return pair_loop_avx::chunk_of_list(s, ps, c, chunks, fx, fy, bx, by);
 #endif
-  return pair_loop_base::chunk_of_list(s, zeta, virial, track, c, chunks, fx, fy);
+  return pair_loop_base::chunk_of_list(s, ps, c, chunks, fx, fy, bx, by);
+}
+
+bool force_owners_current(const State& s, int chunks) {
+  return s.list.owner_chunks == chunks && s.list.owner_build == s.list.builds &&
+         s.list.force_owner.size() == static_cast<std::size_t>(s.N);
+}
+
+void assign_force_owners(State& s, int chunks) {
+  NeighbourList& list = s.list;
+  list.force_owner.assign(s.N, no_owner);
+  auto mark = [&](std::int32_t p, std::uint8_t c) {
+    std::uint8_t& o = list.force_owner[p];
+    o = o == no_owner || o == c ? c : shared_owner;
+  };
+  const std::size_t n_in = list.interior, n_out = list.i.size() - n_in;
+  for (int c = 0; c < chunks; ++c) {  // the cut of pair_loop.hpp's chunk()
+    const auto owner = static_cast<std::uint8_t>(c);
+    for (std::size_t k = n_in * c / chunks; k < n_in * (c + 1) / chunks; ++k) mark(list.i[k], owner), mark(list.j[k], owner);
+    for (std::size_t k = n_in + n_out * c / chunks; k < n_in + n_out * (c + 1) / chunks; ++k)
+      mark(list.i[k], owner), mark(list.j[k], owner);
+  }
+  list.shared.clear();
+  for (int p = 0; p < s.N; ++p)
+    if (list.force_owner[p] == shared_owner) list.shared.push_back(p);
+  list.owner_chunks = chunks;
+  list.owner_build = list.builds;
 }
 
 void reserve_thread_buffers(State& s, int chunks) {
@@ -37,12 +71,14 @@ void reserve_thread_buffers(State& s, int chunks) {
 }
 
 PairSums compute_pair_forces(State& s, const SpringDashpot& law, bool virial, bool track) {
+  complete_kick(s);  // the forces are overwritten: a pending kick must have used them
   pack_positions(s);
   if (track) s.list.begin_tracked_evaluation();
+  const PairStep ps = pair_step(s, law.zeta, virial, track);
   std::fill(s.fx.begin(), s.fx.end(), 0.0);
   std::fill(s.fy.begin(), s.fy.end(), 0.0);
   const int chunks = std::max(1, s.threads);
-  if (chunks == 1) return pair_forces_chunk(s, law.zeta, virial, track, 0, 1, s.fx.data(), s.fy.data());
+  if (chunks == 1) return pair_forces_chunk(s, ps, 0, 1, s.fx.data(), s.fy.data());
   // A fixed number of chunks (= threads): chunk 0 adds into s.fx, chunk c > 0 into its own
   // buffer; the buffers are added in chunk order (bit-identical for a given thread count, and
   // the same order as the integrator's step) and left zero.
@@ -55,7 +91,7 @@ PairSums compute_pair_forces(State& s, const SpringDashpot& law, bool virial, bo
     for (int c = 0; c < chunks; ++c) {
       double* bx = c == 0 ? s.fx.data() : s.thread_fx.data() + (c - 1) * n;
       double* by = c == 0 ? s.fy.data() : s.thread_fy.data() + (c - 1) * n;
-      part[c] = pair_forces_chunk(s, law.zeta, virial, track, c, chunks, bx, by);
+      part[c] = pair_forces_chunk(s, ps, c, chunks, bx, by);
     }
 #pragma omp for schedule(static)
     for (std::size_t k = 0; k < n; ++k)

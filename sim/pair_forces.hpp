@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "sim/contact_law.hpp"
+#include "sim/lees_edwards_box.hpp"
 #include "sim/state.hpp"
 
 namespace jamflow::sim {
@@ -38,10 +39,33 @@ PairSums compute_pair_forces(State& s, const SpringDashpot& law, bool virial, bo
 /// Copies x, y into the interleaved s.xy the pair loop reads (one 16-byte load per particle).
 void pack_positions(State& s);
 
+/// What the chunks of one force evaluation share. Passed in rather than read from the state
+/// so that the threads of a step can take it before the step's box update is written back.
+struct PairStep {
+  ImageTable images;  ///< the images at this step's offset (δ + wraps since the build × L)
+  double zeta;
+  std::uint8_t stamp;  ///< this evaluation's contact stamp (NeighbourList::in_contact)
+  bool virial, track;
+};
+
+/// The PairStep of the state as it is (offset, wraps and stamp already advanced).
+PairStep pair_step(const State& s, double zeta, bool virial, bool track);
+
 /// Adds the forces of chunk c of `chunks` of the list (each segment cut into equal parts) into
-/// fx, fy, which the caller has zeroed. Reads s.xy (current), s.vx, s.vy. When tracking, the
-/// caller has called s.list.begin_tracked_evaluation() once for this evaluation.
-PairSums pair_forces_chunk(State& s, double zeta, bool virial, bool track, int c, int chunks, double* fx, double* fy);
+/// fx, fy, which the caller has zeroed. Reads s.xy (current), s.vx, s.vy. With buffers bx, by
+/// (split): only the particles that no other chunk touches go to fx, fy (s.fx, s.fy), the
+/// shared ones (list.shared) to bx, by. Either way chunk c's sum for each particle is formed
+/// alone from zero, so adding the chunks in order gives the same bits.
+PairSums pair_forces_chunk(State& s, const PairStep& ps, int c, int chunks, double* fx, double* fy,
+                           double* bx = nullptr, double* by = nullptr);
+
+inline constexpr std::uint8_t no_owner = 254, shared_owner = 255;
+
+/// Sets list.force_owner and list.shared for the current list cut into `chunks` (≤ 254) as
+/// pair_forces_chunk cuts it.
+void assign_force_owners(State& s, int chunks);
+/// True when they are those of the current list and chunk count.
+bool force_owners_current(const State& s, int chunks);
 
 /// Makes the per-thread force buffers of chunks 1 … chunks−1 (chunk 0 adds into s.fx) hold
 /// (chunks − 1) N zeros each; they are kept zero between force evaluations.

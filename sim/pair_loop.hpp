@@ -21,11 +21,20 @@ namespace jamflow::sim::JAMFLOW_PAIR_LOOP_NS {
 /// may_alias: the storage is a std::vector<double>.
 typedef double v2d __attribute__((vector_size(16), may_alias));
 
-/// Pairs [begin, end) of the list, forces added into fx, fy. Shifted: the pairs see an
-/// image of j (code != own_image), displaced as ImageTable says.
-template <bool Virial, bool Track, bool Shifted>
-void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, const ImageTable& images,
-                std::size_t begin, std::size_t end, double* __restrict fx, double* __restrict fy, PairSums& sums) {
+/// Where a split chunk's forces go: straight into fx, fy for the particles only this chunk's
+/// pairs touch (owner[p] == mine), into its own buffer bx, by for those others touch too.
+struct SplitTarget {
+  const std::uint8_t* owner;
+  std::uint8_t mine;
+  double *bx, *by;
+};
+
+/// Pairs [begin, end) of the list, forces added into fx, fy (or, Split, as `split` says).
+/// Shifted: the pairs see an image of j (code != own_image), displaced as ImageTable says.
+template <bool Virial, bool Track, bool Shifted, bool Split>
+void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, std::uint8_t stamp, const ImageTable& images,
+                std::size_t begin, std::size_t end, double* __restrict fx, double* __restrict fy, const SplitTarget& split,
+                PairSums& sums) {
   const char* __restrict xy = reinterpret_cast<const char*>(s.xy.data());
   const double* __restrict vx = s.vx.data();
   const double* __restrict vy = s.vy.data();
@@ -37,7 +46,7 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
   double worst = sums.worst_overlap, vir = 0, vir_xy = 0;
   long long contacts = 0, fresh = 0;
   int worst_particle = sums.worst_particle;
-  const std::uint8_t stamp = s.list.contact_stamp, previous = static_cast<std::uint8_t>(stamp - 1);
+  const std::uint8_t previous = static_cast<std::uint8_t>(stamp - 1);
 #pragma GCC unroll 2
   for (std::size_t k = begin; k < end; ++k) {
     // Byte offsets of the (x, y) pairs: the hot path keeps only these, and the contact path
@@ -60,10 +69,15 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
       const double vn = dvx * nx + (vy[i] - vy[j]) * ny;
       const double overlap = sigma - dist;
       const double f = overlap - zeta * vn;  // eqs. elastic:force + dis:lin, k = 1
-      fx[i] += f * nx;
-      fy[i] += f * ny;
-      fx[j] -= f * nx;
-      fy[j] -= f * ny;
+      double *ti = fx, *tj = fx, *ui = fy, *uj = fy;  // (the buffers are other arrays than fx, fy)
+      if constexpr (Split) {
+        if (split.owner[i] != split.mine) ti = split.bx, ui = split.by;
+        if (split.owner[j] != split.mine) tj = split.bx, uj = split.by;
+      }
+      ti[i] += f * nx;
+      ui[i] += f * ny;
+      tj[j] -= f * nx;
+      uj[j] -= f * ny;
       if (overlap > worst * sigma) {
         worst = overlap / sigma;
         worst_particle = static_cast<int>(i);
@@ -88,23 +102,32 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
 }
 
 /// Chunk c of `chunks` of both segments (interior, then shifted).
-template <bool Virial, bool Track>
-PairSums chunk(State& s, double zeta, int c, int chunks, double* fx, double* fy) {
-  const ImageTable images(s.L, s.offset + static_cast<double>(s.list.offset_wraps) * s.L, s.gamma_dot);
+template <bool Virial, bool Track, bool Split>
+PairSums chunk(State& s, const PairStep& ps, int c, int chunks, double* fx, double* fy, const SplitTarget& split) {
   PairSums sums;
   const std::size_t n_in = s.list.interior, n_out = s.list.i.size() - n_in;
   std::uint8_t* touching = s.list.in_contact.data();
-  pair_range<Virial, Track, false>(s, touching, zeta, images, n_in * c / chunks, n_in * (c + 1) / chunks, fx, fy,
-                                   sums);
-  pair_range<Virial, Track, true>(s, touching, zeta, images, n_in + n_out * c / chunks,
-                                  n_in + n_out * (c + 1) / chunks, fx, fy, sums);
+  pair_range<Virial, Track, false, Split>(s, touching, ps.zeta, ps.stamp, ps.images, n_in * c / chunks,
+                                          n_in * (c + 1) / chunks, fx, fy, split, sums);
+  pair_range<Virial, Track, true, Split>(s, touching, ps.zeta, ps.stamp, ps.images, n_in + n_out * c / chunks,
+                                         n_in + n_out * (c + 1) / chunks, fx, fy, split, sums);
   return sums;
 }
 
+template <bool Split>
+PairSums chunk_as(State& s, const PairStep& ps, int c, int chunks, double* fx, double* fy, const SplitTarget& split) {
+  if (ps.virial)
+    return ps.track ? chunk<true, true, Split>(s, ps, c, chunks, fx, fy, split)
+                    : chunk<true, false, Split>(s, ps, c, chunks, fx, fy, split);
+  return ps.track ? chunk<false, true, Split>(s, ps, c, chunks, fx, fy, split)
+                  : chunk<false, false, Split>(s, ps, c, chunks, fx, fy, split);
+}
 
-PairSums chunk_of_list(State& s, double zeta, bool virial, bool track, int c, int chunks, double* fx, double* fy) {
-  if (virial) return track ? chunk<true, true>(s, zeta, c, chunks, fx, fy) : chunk<true, false>(s, zeta, c, chunks, fx, fy);
-  return track ? chunk<false, true>(s, zeta, c, chunks, fx, fy) : chunk<false, false>(s, zeta, c, chunks, fx, fy);
+PairSums chunk_of_list(State& s, const PairStep& ps, int c, int chunks, double* fx, double* fy, double* bx,
+                       double* by) {
+  if (!bx) return chunk_as<false>(s, ps, c, chunks, fx, fy, SplitTarget{});
+  const SplitTarget split{s.list.force_owner.data(), static_cast<std::uint8_t>(c), bx, by};
+  return chunk_as<true>(s, ps, c, chunks, fx, fy, split);
 }
 
 }  // namespace jamflow::sim::JAMFLOW_PAIR_LOOP_NS

@@ -1,0 +1,70 @@
+// StepEnd::kick_pending leaves a step's second half kick to the next step's first pass; the
+// trajectory must be the one of steps that end with their velocities, bit for bit, at any
+// thread count, however the two kinds of step are interleaved (rebuilds, wrapping contact
+// stamps and an offset that wraps included).
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "sim/engine.hpp"
+#include "sim/integrator.hpp"
+#include "sim/lees_edwards_box.hpp"
+#include "sim/preparation.hpp"
+
+using namespace jamflow::sim;
+
+namespace {
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+void expect_same_state(const State& a, const State& b, int step) {
+  EXPECT_TRUE(same_bits(a.x, b.x)) << step;
+  EXPECT_TRUE(same_bits(a.y, b.y)) << step;
+  EXPECT_TRUE(same_bits(a.vx, b.vx)) << step;
+  EXPECT_TRUE(same_bits(a.vy, b.vy)) << step;
+  EXPECT_TRUE(same_bits(a.fx, b.fx)) << step;
+  EXPECT_TRUE(same_bits(a.fy, b.fy)) << step;
+  EXPECT_EQ(a.offset, b.offset) << step;
+  EXPECT_EQ(a.list.builds, b.list.builds) << step;
+  EXPECT_EQ(a.list.contact_stamp, b.list.contact_stamp) << step;
+}
+
+}  // namespace
+
+TEST(KickPending, SameBitsAsStepsEndingWithVelocities) {
+  const Parameters p = parameters_from_json({{"N", 900}, {"phi", 0.82}});
+  long long prep = 0;
+  State start = prepare_state(p, derive(p), 1e-4, prep);
+  // A strong shear: frequent rebuilds and, in 700 steps, a wrap of the offset (γ̇ Δt 700 > 1).
+  impose_shear_profile(start, 1e-2 - start.gamma_dot);
+  start.gamma_dot = 1e-2;
+  const SpringDashpot law{0.3};
+  initial_forces(start, law, true);
+  for (const int threads : {1, 2, 3}) {
+    State a = start, b = start;
+    a.threads = b.threads = threads;
+    const long long builds0 = a.list.builds;
+    for (int step = 1; step <= 700; ++step) {
+      const bool virial = step % 10 == 0;
+      // Runs of pending steps of varying length, a thread-count change, and complete_kick
+      // taken between steps (as a checkpoint does).
+      const bool pending = step % 7 != 0 && step % 11 != 3;
+      if (step == 350) b.threads = threads == 1 ? 2 : 1, a.threads = b.threads;
+      const PairSums sa = velocity_verlet_step(a, law, 0.2, virial, true);
+      const PairSums sb =
+          velocity_verlet_step(b, law, 0.2, virial, true, pending ? StepEnd::kick_pending : StepEnd::velocities);
+      ASSERT_EQ(sa.new_contacts, sb.new_contacts) << step;
+      ASSERT_EQ(sa.virial_trace, sb.virial_trace) << step;
+      ASSERT_EQ(sa.worst_overlap, sb.worst_overlap) << step;
+      if (step % 13 == 0) complete_kick(b);
+      if (!b.kick_pending) expect_same_state(a, b, step);
+    }
+    complete_kick(b);
+    expect_same_state(a, b, 700);
+    EXPECT_GT(a.list.builds - builds0, 5) << "the test should cross rebuilds";
+  }
+}
