@@ -73,6 +73,7 @@ RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* w
   };
   auto checkpoint_now = [&]() {
     if (o.files.checkpoint.empty()) return;
+    complete_kick(c.state);
     const auto [wall, steps] = totals();
     RunClock saved = clock;
     saved.wall_before = wall;
@@ -114,7 +115,12 @@ RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* w
     const bool sample_now = sampling && (clock.sample_steps + 1) % p.sample_every == 0;
     const bool virial = sample_now && sampler.needs_virial();
     const bool track = sampler.needs_tracking();
-    const PairSums sums = velocity_verlet_step(s, law, p.dt, virial, track);
+    // Nothing reads the velocities after a step that neither samples nor checks for non-finite
+    // values: its second half kick goes into the next step's first pass (same bits, one pass
+    // over memory fewer); checkpoints and the end of the loop complete it.
+    const bool plain = !sample_now && (clock.sheared_steps + 1) % 1000 != 0;
+    const PairSums sums =
+        velocity_verlet_step(s, law, p.dt, virial, track, plain ? StepEnd::kick_pending : StepEnd::velocities);
     ++session_steps;
     ++clock.sheared_steps;
     if (virial) ++sampler.work.virial_evaluations;
@@ -163,6 +169,7 @@ RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* w
     }
   }
 
+  complete_kick(s);  // the final state (and a failure's) with the step's end velocities
   if (work_out) *work_out = sampler.work;
   if (failure) {
     nlohmann::json summary = summary_base("failed");
