@@ -11,15 +11,6 @@
 
 namespace jamflow::campaign {
 
-namespace {
-nlohmann::json label_of(const nlohmann::json& params) {
-  nlohmann::json label = nlohmann::json::object();
-  for (const char* k : {"N", "phi", "e", "tau_c", "seed"})
-    if (params.contains(k)) label[k] = params[k];
-  return label;
-}
-}  // namespace
-
 int execute(const std::vector<Campaign>& campaigns, const std::filesystem::path& ws, const ExecuteOptions& o) {
   register_campaigns(campaigns, ws);
   std::map<std::string, IndexEntry> state;
@@ -30,6 +21,7 @@ int execute(const std::vector<Campaign>& campaigns, const std::filesystem::path&
   std::size_t done = 0, failed = 0, corrupt = 0, stale = 0, total = 0;
   for (const auto& c : campaigns) {
     const double interval = c.run_controls.value("checkpoint_interval_s", 300.0);
+    const std::set<std::string> keys = naming_keys(c);
     for (const auto& r : c.runs) {
       if (!seen.insert(r.id).second) continue;
       ++total;
@@ -52,7 +44,7 @@ int execute(const std::vector<Campaign>& campaigns, const std::filesystem::path&
           break;
         default: break;
       }
-      if (run) jobs.push_back({r.id, r.params.value("predecessor", std::string()), interval, label_of(r.params)});
+      if (run) jobs.push_back({r.id, r.params.value("predecessor", std::string()), interval, run_label(keys, r.params)});
     }
   }
   fmt::print(stderr, "jamflow: {} run(s): {} done, {} to run{}{}{}\n", total, done, jobs.size(),

@@ -3,6 +3,7 @@
 // SLURM job arrays whose tasks run the same worker.
 
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,13 @@ struct Job {
 
 /// Short "phi=0.8 tau_c=0.00111 ..." text of a run's label.
 std::string describe(const nlohmann::json& label);
+
+/// The keys runs of a campaign are named by in logs and plans: N, phi, e, tau_c, seed, and
+/// every other key whose value differs between the campaign's runs (dt, dispersity…; not the
+/// predecessor id), so that two runs never print as the same line.
+std::set<std::string> naming_keys(const Campaign& c);
+/// The run's values of those keys (the Job label).
+nlohmann::json run_label(const std::set<std::string>& keys, const nlohmann::json& params);
 
 /// Argument vector of `jamflow worker` for the given runs.
 std::vector<std::string> worker_arguments(const std::filesystem::path& binary, const std::filesystem::path& ws,

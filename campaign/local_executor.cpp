@@ -69,6 +69,27 @@ std::string describe(const nlohmann::json& label) {
   return fmt::format("{}", fmt::join(parts, " "));
 }
 
+std::set<std::string> naming_keys(const Campaign& c) {
+  std::set<std::string> keys = {"N", "phi", "e", "tau_c", "seed"};
+  if (c.runs.empty()) return keys;
+  for (const auto& [k, v] : c.runs.front().params.items()) {
+    if (k == "predecessor") continue;  // an id, different along every continuation chain
+    for (const auto& r : c.runs)
+      if (!r.params.contains(k) || r.params[k] != v) {
+        keys.insert(k);
+        break;
+      }
+  }
+  return keys;
+}
+
+nlohmann::json run_label(const std::set<std::string>& keys, const nlohmann::json& params) {
+  nlohmann::json label = nlohmann::json::object();
+  for (const auto& k : keys)
+    if (params.contains(k)) label[k] = params[k];
+  return label;
+}
+
 std::vector<std::string> worker_arguments(const fs::path& binary, const fs::path& ws, double interval,
                                           const ExecuteOptions& o) {
   std::vector<std::string> a = {binary.string(), "worker", "--workspace", ws.string(), "--checkpoint-interval",

@@ -56,12 +56,11 @@ nlohmann::json plan_json(const std::vector<Campaign>& campaigns, const std::file
     nlohmann::json create = nlohmann::json::array(), present = nlohmann::json::object();
     double lo = 0, hi = 0, core_lo = 0, core_hi = 0;
     std::size_t compute = 0;
+    const std::set<std::string> keys = naming_keys(c);
     for (const auto& r : c.runs) {
       const auto it = state.find(r.id);
       if (it == state.end()) {
-        nlohmann::json label = nlohmann::json::object();
-        for (const char* k : {"N", "phi", "e", "tau_c", "seed"})
-          if (r.params.contains(k)) label[k] = r.params[k];
+        const nlohmann::json label = run_label(keys, r.params);
         create.push_back({{"id", r.id}, {"params", describe(label)}});
       } else {
         const std::string s = to_string(it->second.state);

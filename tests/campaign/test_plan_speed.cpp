@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "campaign/campaign.hpp"
 #include "campaign/plan_speed.hpp"
@@ -62,4 +63,17 @@ TEST(PlanSpeed, PlanCoreHoursAreTheSumOverRunsOfTheirOwnSpeed) {
   EXPECT_NEAR(plan["campaigns"][0]["core_hours"][0].get<double>(), expected, 1e-9 * expected);
   EXPECT_NEAR(plan["total"]["particle_steps_per_s"].get<double>(), steps / (expected * 3600), 1e-6 * 1e8);
   EXPECT_NE(plan["total"]["speed_source"].get<std::string>().find("assumed"), std::string::npos);
+}
+
+// A plan row names every key the campaign varies: runs that differ only in dt (or dispersity)
+// must not print as the same line.
+TEST(PlanRows, NameEveryKeyTheCampaignVaries) {
+  ScratchDir d;
+  write_text(d / "c.json", R"({"name": "dts", "base": {"N": 64, "phi": 0.8, "strain_equil": 0.1, "strain_sample": 0.1},
+    "sweep": {"product": [{"dt": [0.02, 0.2]}, {"dispersity": ["mono", "bi"]}]}})");
+  const nlohmann::json plan = plan_json(load_campaigns(d / "c.json"), d / "ws");
+  std::set<std::string> rows;
+  for (const auto& r : plan["campaigns"][0]["to_create"]) rows.insert(r["params"].get<std::string>());
+  EXPECT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows.count("N=64 dispersity=bi dt=0.02 e=0.9 phi=0.8 seed=1 tau_c=0.00111"), 1u) << *rows.begin();
 }
