@@ -1,5 +1,6 @@
 #include "campaign/index_line.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdlib>
 #include <iterator>
@@ -165,6 +166,24 @@ std::optional<IndexHeader> parse_index_header(std::string_view line) {
                        j.at("campaigns_mtime_ns").get<std::int64_t>()};
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;
+  }
+}
+
+void for_each_label_element(std::string_view label, const std::function<void(std::size_t, std::string_view)>& visit) {
+  Cursor c{label};
+  if (!c.expect('[')) return;
+  for (std::size_t k = 0; k < label_keys.size(); ++k) {
+    const std::size_t start = c.i;
+    if (c.i < label.size() && label[c.i] == '"') {
+      std::string_view text;
+      bool escaped = false;
+      if (!c.view(text, escaped)) return;
+    } else {
+      c.i = std::min(label.find_first_of(",]", c.i), label.size());
+      if (c.i == start || c.i == label.size()) return;  // "[]", or no end
+    }
+    visit(k, label.substr(start, c.i - start));
+    if (!c.expect(',')) return;
   }
 }
 

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -56,28 +57,9 @@ std::optional<IndexEntry> parse_index_line(std::string_view line);
 
 /// Calls visit(k, token) for the elements of a label array in order: token is the element's
 /// JSON text (a number, a quoted string with its escapes, or null). Stops at the end of the
-/// array or of the six keys. One splitter for the table cells and the JSON of `status --json`.
-template <class Visit>
-void for_each_label_element(std::string_view label, Visit&& visit) {
-  std::size_t k = 0, i = 1;
-  while (i < label.size() && k < label_keys.size()) {
-    std::size_t end = i;
-    if (label[i] == '"') {  // a string: its end is the first unescaped quote
-      for (end = i + 1; end < label.size() && label[end] != '"'; ++end)
-        if (label[end] == '\\') ++end;
-      if (end >= label.size()) return;
-      ++end;
-    } else {
-      end = label.find_first_of(",]", i);
-      if (end == std::string_view::npos) return;
-    }
-    visit(k, label.substr(i, end - i));
-    ++k;
-    i = label.find_first_of(",]", end);
-    if (i == std::string_view::npos || label[i] == ']') return;
-    ++i;
-  }
-}
+/// array, at anything malformed, or after the six keys. One reader for the table cells and the
+/// JSON of `status --json`, on the same cursor as the line's.
+void for_each_label_element(std::string_view label, const std::function<void(std::size_t, std::string_view)>& visit);
 
 /// The label array as text cells for a table: numbers with 6 significant digits, strings
 /// unquoted, "-" for null. The second form reuses the cells' storage (one call per row).

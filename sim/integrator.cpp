@@ -212,6 +212,7 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
   std::vector<double> drift(chunks, 0.0);
   std::vector<PairSums> part(chunks);
   bool committed = false;
+  BoxStep taken{};
   BuildScratch scratch;  // shared by the team when the list is rebuilt
 #pragma omp parallel num_threads(chunks)
   {
@@ -227,6 +228,8 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
     // inside the region, behind a barrier of its own.
     const BoxStep b = box_step(s, dt, *std::max_element(drift.begin(), drift.end()));
     const bool change = b.rebuild || (track && s.list.contact_stamp == 255);
+#pragma omp master
+    taken = b;  // read after the region (its join orders it): every thread's b is the same
     if (change) {  // the same branch on every thread: b and the stamp come from the same data
 #pragma omp barrier
 #pragma omp single
@@ -245,10 +248,11 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
         }
       }
     }
+    // Without a change the state still holds the old box: the pairs see b's, and the next stamp.
     const PairStep ps =
         change ? pair_step(s, law.zeta, virial, track)
-               : PairStep{ImageTable(s.L, b.offset + static_cast<double>(b.wraps) * s.L, s.gamma_dot), law.zeta,
-                          static_cast<std::uint8_t>(s.list.contact_stamp + (track ? 1 : 0)), virial, track};
+               : pair_step(s, b.offset, b.wraps, static_cast<std::uint8_t>(s.list.contact_stamp + (track ? 1 : 0)),
+                           law.zeta, virial, track);
     const std::size_t N = static_cast<std::size_t>(n);
     auto pairs = [&](int c) {
       double* bx = c == 0 ? nullptr : s.thread_fx.data() + (c - 1) * N;
@@ -268,7 +272,7 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
     }
   }
   if (!committed) {  // the box update every thread took, written back once all have read the old one
-    commit(s, box_step(s, dt, *std::max_element(drift.begin(), drift.end())));
+    commit(s, taken);
     if (track) s.list.begin_tracked_evaluation();  // the stamp was below 255: just the next one
   }
   if (end == StepEnd::kick_pending) leave_pending(s, dt, chunks);

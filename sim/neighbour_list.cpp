@@ -30,13 +30,18 @@ struct CellGrid {
 
 }  // namespace
 
+namespace {
+/// σ_ij² of a pair, as the pair loop compares it (one formula for builds and restores).
+double range2_of(const State& s, std::int32_t i, std::int32_t j) {
+  const double sigma = 0.5 * (s.diameter[i] + s.diameter[j]);
+  return sigma * sigma;
+}
+}  // namespace
+
 void set_pair_ranges(State& s) {
   NeighbourList& list = s.list;
   list.range2.resize(list.i.size());
-  for (std::size_t k = 0; k < list.i.size(); ++k) {
-    const double sigma = 0.5 * (s.diameter[list.i[k]] + s.diameter[list.j[k]]);  // as the pair loop computes it
-    list.range2[k] = sigma * sigma;
-  }
+  for (std::size_t k = 0; k < list.i.size(); ++k) list.range2[k] = range2_of(s, list.i[k], list.j[k]);
 }
 
 namespace {
@@ -178,8 +183,7 @@ void copy_part(State& s, const BuildScratch& b, const BuildScratch::Part& part) 
   NeighbourList& list = s.list;
   auto put = [&](std::size_t k, std::int32_t i, std::int32_t j, std::uint8_t code) {
     list.i[k] = i, list.j[k] = j, list.image[k] = code;
-    const double sigma = 0.5 * (s.diameter[i] + s.diameter[j]);  // as set_pair_ranges
-    list.range2[k] = sigma * sigma;
+    list.range2[k] = range2_of(s, i, j);
     list.in_contact[k] = !b.touching.empty() && std::binary_search(b.touching.begin(), b.touching.end(),
                                                                    pair_key(s.id[i], s.id[j]))
                              ? list.contact_stamp

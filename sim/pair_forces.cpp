@@ -4,10 +4,10 @@
 #include "sim/pair_forces.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "sim/integrator.hpp"
-#include <cmath>
 
 #define JAMFLOW_PAIR_LOOP_NS pair_loop_base
 #include "sim/pair_loop.hpp"
@@ -25,9 +25,13 @@ void pack_positions(State& s) {
   for (int k = 0; k < s.N; ++k) s.xy[2 * k] = s.x[k], s.xy[2 * k + 1] = s.y[k];
 }
 
+PairStep pair_step(const State& s, double offset, long long wraps, std::uint8_t stamp, double zeta, bool virial,
+                   bool track) {
+  return {ImageTable(s.L, offset + static_cast<double>(wraps) * s.L, s.gamma_dot), zeta, stamp, virial, track};
+}
+
 PairStep pair_step(const State& s, double zeta, bool virial, bool track) {
-  return {ImageTable(s.L, s.offset + static_cast<double>(s.list.offset_wraps) * s.L, s.gamma_dot), zeta,
-          s.list.contact_stamp, virial, track};
+  return pair_step(s, s.offset, s.list.offset_wraps, s.list.contact_stamp, zeta, virial, track);
 }
 
 PairSums pair_forces_chunk(State& s, const PairStep& ps, int c, int chunks, double* fx, double* fy, double* bx,

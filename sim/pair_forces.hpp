@@ -50,6 +50,10 @@ struct PairStep {
 
 /// The PairStep of the state as it is (offset, wraps and stamp already advanced).
 PairStep pair_step(const State& s, double zeta, bool virial, bool track);
+/// The same at a given offset, wraps since the build and stamp (a step's box update not yet
+/// written back).
+PairStep pair_step(const State& s, double offset, long long wraps, std::uint8_t stamp, double zeta, bool virial,
+                   bool track);
 
 /// Adds the forces of chunk c of `chunks` of the list (each segment cut into equal parts) into
 /// fx, fy, which the caller has zeroed. Reads s.xy (current), s.vx, s.vy. With buffers bx, by

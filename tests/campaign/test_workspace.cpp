@@ -263,6 +263,9 @@ TEST(IndexLine, LabelElementsAreJsonTokens) {
   tokens.clear();
   for_each_label_element("[1,2]", [&](std::size_t, std::string_view t) { tokens.emplace_back(t); });
   EXPECT_EQ(tokens, (std::vector<std::string>{"1", "2"}));
+  tokens.clear();
+  for_each_label_element("[]", [&](std::size_t, std::string_view t) { tokens.emplace_back(t); });
+  EXPECT_TRUE(tokens.empty());  // an index line written for a run without parameters
   const auto cells = label_cells(R"([512,null,0.9,1.11e-05,"bi",3])");
   EXPECT_EQ(cells, (std::array<std::string, 6>{"512", "-", "0.9", "1.11e-05", "bi", "3"}));
 }
