@@ -12,11 +12,6 @@
 namespace jamflow::sim {
 namespace {
 
-std::uint64_t pair_key(std::int32_t a, std::int32_t b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-}
-
 struct CellGrid {
   int nx = 0, ny = 0;
   double w = 0;  // cell side (nx == ny: the box is square)
@@ -46,18 +41,17 @@ void set_pair_ranges(State& s) {
 
 namespace {
 
-/// Phase 1 (one thread): the contact range, the contacts before the rebuild by original
-/// particle number, the cell grid.
+/// Phase 1 (one thread): the contact range, the contacts before the rebuild (by their
+/// particles' current numbers), the cell grid.
 void prepare_build(State& s, BuildScratch& b) {
   NeighbourList& list = s.list;
   double dmax = 0;
   for (double d : s.diameter) dmax = std::max(dmax, d);
   list.sigma_max = dmax;
   b.range = dmax + list.skin;
-  b.touching.clear();
+  b.touching_i.clear(), b.touching_j.clear();
   for (std::size_t k = 0; k < list.i.size(); ++k)
-    if (list.touching(k)) b.touching.push_back(pair_key(s.id[list.i[k]], s.id[list.j[k]]));
-  std::sort(b.touching.begin(), b.touching.end());
+    if (list.touching(k)) b.touching_i.push_back(list.i[k]), b.touching_j.push_back(list.j[k]);
   b.nx = static_cast<int>(std::floor(s.L / b.range));
   b.use_cells = b.nx >= 3;
   b.w = s.L / b.nx;
@@ -94,6 +88,32 @@ void gather_sorted(const State& s, BuildScratch& b, int k0, int k1) {
   for (int k = k0; k < k1; ++k) b.sorted_id[k] = s.id[b.order[k]], b.sorted_cell[k] = b.cell[b.order[k]];
 }
 
+/// Phase 5 (one thread): the old contacts as rows of the new order (counting sort by the lower
+/// new number), so that copy_part looks a pair up among the few partners of its first particle.
+void index_old_contacts(const State& s, BuildScratch& b) {
+  std::vector<std::int32_t> new_of_old(b.use_cells ? s.N : 0);
+  for (int k = 0; k < static_cast<int>(new_of_old.size()); ++k) new_of_old[b.order[k]] = k;
+  auto renumbered = [&](std::int32_t p) { return b.use_cells ? new_of_old[p] : p; };
+  b.contact_start.assign(s.N + 1, 0);
+  for (std::size_t t = 0; t < b.touching_i.size(); ++t) {
+    std::int32_t p = renumbered(b.touching_i[t]), q = renumbered(b.touching_j[t]);
+    if (p > q) std::swap(p, q);
+    b.touching_i[t] = p, b.touching_j[t] = q;
+    ++b.contact_start[p + 1];
+  }
+  for (int p = 0; p < s.N; ++p) b.contact_start[p + 1] += b.contact_start[p];
+  b.contact_partner.resize(b.touching_i.size());
+  std::vector<std::int32_t> next(b.contact_start.begin(), b.contact_start.end() - 1);
+  for (std::size_t t = 0; t < b.touching_i.size(); ++t) b.contact_partner[next[b.touching_i[t]]++] = b.touching_j[t];
+}
+
+bool was_touching(const BuildScratch& b, std::int32_t p, std::int32_t q) {
+  if (p > q) std::swap(p, q);
+  for (std::int32_t t = b.contact_start[p]; t < b.contact_start[p + 1]; ++t)
+    if (b.contact_partner[t] == q) return true;
+  return false;
+}
+
 void swap_sorted(State& s, BuildScratch& b) {
   std::vector<double>* to[] = {&s.x, &s.y, &s.vx, &s.vy, &s.fx, &s.fy, &s.diameter};
   for (int a = 0; a < 7; ++a) to[a]->swap(b.sorted[a]);
@@ -101,39 +121,70 @@ void swap_sorted(State& s, BuildScratch& b) {
   b.cell.swap(b.sorted_cell);
 }
 
-/// Phase 2 (any thread): the pairs (a, b > a) of particles a in [a0, a1), those seeing b
-/// itself and those seeing an image kept apart, in the order of a.
+/// Where a scan appends the pairs one image of a row gives: p and q stored for every
+/// candidate, the count advanced only when it is in range (no branch on the distance test,
+/// which a third of the candidates pass).
+struct PairSink {
+  std::vector<std::int32_t>&i, &j;
+  std::size_t n = 0;
+  /// Room for `more` candidates (the vectors are sized ahead of the count; finish() trims).
+  void make_room(std::size_t more) {
+    if (i.size() >= n + more) return;
+    const std::size_t size = std::max(2 * i.size(), n + more + 256);
+    i.resize(size), j.resize(size);
+  }
+  void finish() { i.resize(n), j.resize(n); }
+};
+
+/// Phase 6 (particles [a0, a1), any thread): the pairs (a, b > a) of particles a in [a0, a1),
+/// those seeing b itself and those seeing an image kept apart, in the order of a.
 void scan_pairs(const State& s, const BuildScratch& b, int a0, int a1, BuildScratch::Part& out) {
   const double L = s.L, inv_L = 1.0 / L, skin = s.list.skin;
   out.i.clear(), out.j.clear(), out.bi.clear(), out.bj.clear(), out.bcode.clear();
   // b seen through the image s_y boxes up and s_x boxes right: the pair vector in the order of
   // operations of nearest_image (so the same bits), and its image code.
-  auto consider = [&](int p, int q, double sy, double sx) {
+  auto in_range = [&](int p, int q, double sy, double sx) {
     double dy = s.y[p] - s.y[q];
     dy -= sy * L;
     double dx = s.x[p] - s.x[q] - sy * s.offset;
     dx -= L * sx;
     const double cut = 0.5 * (s.diameter[p] + s.diameter[q]) + skin;
-    if (dx * dx + dy * dy < cut * cut) {
-      const auto code = static_cast<std::uint8_t>(5 * (static_cast<int>(sy) + 1) + (static_cast<int>(sx) + 2));
-      if (code == own_image) {
-        out.i.push_back(p);
-        out.j.push_back(q);
-      } else {
-        out.bi.push_back(p);
-        out.bj.push_back(q);
-        out.bcode.push_back(code);
-      }
-    }
+    return dx * dx + dy * dy < cut * cut;
+  };
+  auto code_of = [](double sy, double sx) {
+    return static_cast<std::uint8_t>(5 * (static_cast<int>(sy) + 1) + (static_cast<int>(sx) + 2));
   };
   if (!b.use_cells) {
     for (int p = a0; p < a1; ++p)
       for (int q = p + 1; q < s.N; ++q) {
         const PairVector r = nearest_image(s.x[p], s.y[p], s.x[q], s.y[q], L, inv_L, s.offset);
-        consider(p, q, r.shift, r.shift_x);
+        if (!in_range(p, q, r.shift, r.shift_x)) continue;
+        const std::uint8_t code = code_of(r.shift, r.shift_x);
+        if (code == own_image) {
+          out.i.push_back(p), out.j.push_back(q);
+        } else {
+          out.bi.push_back(p), out.bj.push_back(q), out.bcode.push_back(code);
+        }
       }
     return;
   }
+  PairSink interior{out.i, out.j}, image{out.bi, out.bj};
+  // Candidates q in [q0, q1) of one image (sy, sx) of a row.
+  auto scan = [&](int p, int q0, int q1, double sy, double sx) {
+    if (q0 >= q1) return;
+    const std::uint8_t code = code_of(sy, sx);
+    PairSink& sink = code == own_image ? interior : image;
+    sink.make_room(static_cast<std::size_t>(q1 - q0));
+    std::int32_t* __restrict pi = sink.i.data();
+    std::int32_t* __restrict pj = sink.j.data();
+    std::size_t n = sink.n;
+    for (int q = q0; q < q1; ++q) {
+      pi[n] = p, pj[n] = q;
+      n += in_range(p, q, sy, sx);
+    }
+    if (code != own_image) out.bcode.insert(out.bcode.end(), n - sink.n, code);
+    sink.n = n;
+  };
   // Each cell of a's 3 × 3 stencil is visited once (nx, ny >= 3) and a pair within range of
   // a cell-list neighbour is seen only through the image the visit implies (range <= L/3),
   // so that image is the nearest one: no rounding per candidate.
@@ -145,21 +196,28 @@ void scan_pairs(const State& s, const BuildScratch& b, int a0, int a1, BuildScra
       double shift = 0;  // which image of the row: its x positions appear displaced by shift δ
       if (row < 0) row += ny, shift = -1;
       if (row >= ny) row -= ny, shift = 1;
-      // Columns whose image (x + shift δ) can lie within `range` of x_a.
+      // Columns whose image (x + shift δ) can lie within `range` of x_a: column c of the
+      // unwrapped grid is column col of image sx. The cells of a row up to where the columns
+      // wrap hold consecutive particles (sorted by cell), so each image is one run of
+      // candidates, in the order a cell-by-cell visit takes them.
       const double xc = s.x[p] - shift * s.offset;
       const int c0 = static_cast<int>(std::floor((xc - b.range) / b.w));
       const int c1 = static_cast<int>(std::floor((xc + b.range) / b.w));
-      for (int c = c0; c <= c1; ++c) {
-        const int col = ((c % nx) + nx) % nx;
-        const double sx = static_cast<double>((c - col) / nx);
-        const int id = row * nx + col;
-        for (int q = std::max(b.cell_start[id], p + 1); q < b.cell_start[id + 1]; ++q) consider(p, q, shift, sx);
+      int col = ((c0 % nx) + nx) % nx;
+      double sx = static_cast<double>((c0 - col) / nx);
+      for (int c = c0; c <= c1;) {
+        const int cells = std::min(c1 - c + 1, nx - col);
+        const int first = row * nx + col;
+        scan(p, std::max(b.cell_start[first], p + 1), b.cell_start[first + cells], shift, sx);
+        c += cells, col += cells;
+        if (col == nx) col = 0, sx += 1;
       }
     }
   }
+  interior.finish(), image.finish();
 }
 
-/// Phase 6 (one thread): where each part goes in the list (interior pairs of every part,
+/// Phase 7 (one thread): where each part goes in the list (interior pairs of every part,
 /// then the image pairs: the same list for any number of chunks), and the list's size.
 void place_parts(State& s, BuildScratch& b) {
   NeighbourList& list = s.list;
@@ -177,23 +235,20 @@ void place_parts(State& s, BuildScratch& b) {
   fit(list.i), fit(list.j), fit(list.image), fit(list.range2), fit(list.in_contact);
 }
 
-/// Phase 7 (part c, any thread): its pairs copied into place with their σ_ij² and the
+/// Phase 8 (part c, any thread): its pairs copied into place with their σ_ij² and the
 /// contact flags carried over from the old list.
 void copy_part(State& s, const BuildScratch& b, const BuildScratch::Part& part) {
   NeighbourList& list = s.list;
   auto put = [&](std::size_t k, std::int32_t i, std::int32_t j, std::uint8_t code) {
     list.i[k] = i, list.j[k] = j, list.image[k] = code;
     list.range2[k] = range2_of(s, i, j);
-    list.in_contact[k] = !b.touching.empty() && std::binary_search(b.touching.begin(), b.touching.end(),
-                                                                   pair_key(s.id[i], s.id[j]))
-                             ? list.contact_stamp
-                             : 0;
+    list.in_contact[k] = was_touching(b, i, j) ? list.contact_stamp : 0;
   };
   for (std::size_t k = 0; k < part.i.size(); ++k) put(part.at + k, part.i[k], part.j[k], own_image);
   for (std::size_t k = 0; k < part.bi.size(); ++k) put(part.bat + k, part.bi[k], part.bj[k], part.bcode[k]);
 }
 
-/// Phase 8 (one thread): the drift accumulators reset.
+/// Phase 9 (one thread): the drift accumulators reset.
 void finish_build(State& s) {
   NeighbourList& list = s.list;
   std::fill(s.ux.begin(), s.ux.end(), 0.0);
@@ -230,6 +285,8 @@ void build_neighbour_list_in_team(State& s, BuildScratch& b) {
 #pragma omp single
     swap_sorted(s, b);
   }
+#pragma omp single
+  index_old_contacts(s, b);
 #pragma omp for schedule(static, 1)
   for (int c = 0; c < chunks; ++c) scan_pairs(s, b, lo(c), lo(c + 1), b.parts[c]);
 #pragma omp single
