@@ -14,3 +14,6 @@ target_link_libraries(correlation PRIVATE jamflow_sim jamflow_hdf5 jamflow_optio
 # bench_status: `jamflow status` on a synthetic workspace of 100 000 runs (campaign/).
 add_executable(bench_status bench_status.cpp)
 target_link_libraries(bench_status PRIVATE jamflow_campaign jamflow_hdf5 jamflow_options benchmark::benchmark)
+# omp_ceiling: what two threads gain on this machine at the engine's step granularity (README "Speed").
+add_executable(omp_ceiling omp_ceiling.cpp)
+target_link_libraries(omp_ceiling PRIVATE jamflow_options fmt::fmt OpenMP::OpenMP_CXX)

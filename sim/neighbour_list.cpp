@@ -263,7 +263,7 @@ void finish_build(State& s) {
 
 void build_neighbour_list_in_team(State& s, BuildScratch& b) {
   // Every phase that touches each particle or pair once is cut into one chunk per thread;
-  // only the contact keys, the counting sort and the placing of the parts are serial.
+  // only the old contacts' rows, the counting sort and the placing of the parts are serial.
 #pragma omp single
   {
     prepare_build(s, b);

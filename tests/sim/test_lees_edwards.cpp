@@ -107,6 +107,31 @@ TEST(NeighbourList, SmallBoxFallsBackToAllPairsAndStaysExact) {
   EXPECT_EQ(by_id(s, list_pairs(s)), by_id(s, brute_force_pairs(s, s.list.skin)));
 }
 
+TEST(NeighbourList, RebuildCarriesTheContactsOverSoNoneIsCountedNew) {
+  // A build re-sorts the particles and makes a new list: the pairs touching before must be
+  // flagged touching in it (found through the new order), or every contact would count as a
+  // new collision at every rebuild. Dense (many contacts), with cells (N = 500) and without
+  // (N = 20, all pairs), at an offset where image pairs touch too.
+  for (const int N : {500, 20}) {
+    State s = random_state(N, 0.85, 7);
+    s.offset = 0.37 * s.L;
+    build_neighbour_list(s);
+    const SpringDashpot law{0.05};
+    const PairSums first = compute_pair_forces(s, law, true, true);
+    ASSERT_GT(first.contacts, N / 4) << N;  // a test with few contacts would prove little
+    EXPECT_EQ(first.new_contacts, first.contacts);
+    for (int k = 0; k < s.N; ++k) s.x[k] += 0.1 * s.L;  // positions to wrap: a real re-sort
+    build_neighbour_list(s);
+    const PairSums again = compute_pair_forces(s, law, true, true);
+    EXPECT_EQ(again.contacts, first.contacts) << N;
+    EXPECT_EQ(again.new_contacts, 0) << N;
+    // Against brute force: the flags mark exactly the touching pairs of the new list.
+    long long flagged = 0;
+    for (std::size_t k = 0; k < s.list.i.size(); ++k) flagged += s.list.touching(k);
+    EXPECT_EQ(flagged, static_cast<long long>(brute_force_pairs(s, 0.0).size())) << N;
+  }
+}
+
 TEST(NeighbourList, StaysValidUnderShearAndRebuildsRarely) {
   // At every 5th step the contacts the list sees are exactly the brute-force contacts, under
   // strong shear (Δγ = 2e-3 per step) and at a paper-like rate (2e-4 per step). The
