@@ -1,6 +1,7 @@
 // Flyvbjerg & Petersen, J. Chem. Phys. 91, 461 (1989): blocking transformation of a series;
 // the optimal block of Wolff, Comput. Phys. Commun. 156, 143 (2004), eq. 47, and Lee et al.,
-// Phys. Rev. E 83, 066706 (2011), eq. 14 (as in pyblock's find_optimal_block).
+// Phys. Rev. E 83, 066706 (2011), eq. 14 (as in pyblock's find_optimal_block); Wolff's
+// Γ-method (same paper, eqs. 31–52) for the τ_int the adaptive stop's span test uses.
 
 #include "sim/block_average.hpp"
 
@@ -159,14 +160,13 @@ MeanError blocked_jackknife(const std::vector<const std::vector<double>*>& serie
   return r;
 }
 
-MeanError ratio_error(const std::vector<const std::vector<double>*>& series,
-                      const std::function<double(const std::vector<double>&)>& f) {
+std::vector<double> linearised(const std::vector<const std::vector<double>*>& series,
+                               const std::function<double(const std::vector<double>&)>& f) {
   const std::size_t m = series.size(), n = series.empty() ? 0 : series[0]->size();
-  if (n < 2) return blocked_jackknife(series, 0, f);
   std::vector<double> means(m, 0.0);
   for (std::size_t a = 0; a < m; ++a) {
     for (double v : *series[a]) means[a] += v;
-    means[a] /= static_cast<double>(n);
+    means[a] /= static_cast<double>(std::max<std::size_t>(n, 1));
   }
   // Gradient of f at the means by central differences (relative step: the series' scales
   // differ by orders of magnitude, T ~ 1e-6 against P ~ 1e-5).
@@ -182,7 +182,14 @@ MeanError ratio_error(const std::vector<const std::vector<double>*>& series,
   std::vector<double> z(n, 0.0);
   for (std::size_t a = 0; a < m; ++a)
     for (std::size_t t = 0; t < n; ++t) z[t] += grad[a] * ((*series[a])[t] - means[a]);
-  const MeanError lin = blocking_error(z);
+  return z;
+}
+
+MeanError ratio_error(const std::vector<const std::vector<double>*>& series,
+                      const std::function<double(const std::vector<double>&)>& f) {
+  const std::size_t n = series.empty() ? 0 : series[0]->size();
+  if (n < 2) return blocked_jackknife(series, 0, f);
+  const MeanError lin = blocking_error(linearised(series, f));
   MeanError r = blocked_jackknife(series, lin.level, f);
   r.err *= lin.inflation;
   r.converged = lin.converged;
@@ -191,16 +198,67 @@ MeanError ratio_error(const std::vector<const std::vector<double>*>& series,
   return r;
 }
 
-bool error_to_stop_on(const MeanError& m, std::size_t n) {
-  const double len = static_cast<double>(n);
-  return len >= stop_min_entries && std::isfinite(m.err) && (m.converged || len >= stop_min_span * m.tau_int);
+double gamma_tau_int(const std::vector<double>& values, std::size_t n) {
+  n = std::min(n, values.size());
+  if (n < 2) return std::numeric_limits<double>::infinity();
+  // Pool into m blocks of b entries, the oldest n − m b entries left out.
+  const std::size_t b = (n + gamma_max_blocks - 1) / gamma_max_blocks, m = n / b, first = n - m * b;
+  double mean = 0, raw = 0;
+  for (std::size_t t = first; t < n; ++t) mean += values[t];
+  mean /= static_cast<double>(m * b);
+  for (std::size_t t = first; t < n; ++t) raw += (values[t] - mean) * (values[t] - mean);
+  raw /= static_cast<double>(m * b);  // Γ(0) of the entries: the naive error² is raw / (m b)
+  if (raw == 0) return 0.5;           // a constant series
+  std::vector<double> y(m, 0.0);
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t k = 0; k < b; ++k) y[i] += values[first + i * b + k];
+    y[i] = y[i] / static_cast<double>(b) - mean;
+  }
+  const auto gamma = [&](std::size_t t) {
+    double c = 0;
+    for (std::size_t i = 0; i + t < m; ++i) c += y[i] * y[i + t];
+    return c / static_cast<double>(m - t);
+  };
+  const double g0 = gamma(0), md = static_cast<double>(m);
+  if (g0 == 0) return 0.5;
+  // Wolff's automatic window (eq. 52): τ(W) = S / ln((2τ_int(W) + 1)/(2τ_int(W) − 1)) is the
+  // exponential time an exponential decay with this τ_int(W) would have.
+  constexpr double S = 1.5;
+  double C = g0;
+  for (std::size_t W = 1; W <= m / 2; ++W) {
+    C += 2 * gamma(W);
+    const double ti = C / (2 * g0);
+    const double tw = ti <= 0.5 ? std::numeric_limits<double>::min() : S / std::log((2 * ti + 1) / (2 * ti - 1));
+    if (std::exp(-static_cast<double>(W) / tw) - tw / std::sqrt(static_cast<double>(W) * md) < 0) {
+      const double err2 = std::max(C, 0.0) * (1 + (2.0 * static_cast<double>(W) + 1) / md) / md;  // eq. 49
+      return 0.5 * err2 / (raw / static_cast<double>(m * b));
+    }
+  }
+  return std::numeric_limits<double>::infinity();
 }
 
-double projected_relative_error(std::size_t n, const std::function<double(std::size_t)>& rel) {
+bool spans_enough(double tau_int, std::size_t n) {
+  const double len = static_cast<double>(n);
+  return len >= stop_min_entries && std::isfinite(tau_int) && len >= stop_min_span * tau_int;
+}
+
+bool resolved(std::size_t n, const std::function<double(std::size_t)>& tau) {
+  double half = 0;
+  for (std::size_t q = 4; q <= 8; ++q) {
+    const std::size_t k = n * q / 8;
+    const double t = tau(k);
+    if (!spans_enough(t, k)) return false;
+    if (q == 4) half = t;
+    if (q == 8 && !(t <= stop_max_tau_growth * half)) return false;
+  }
+  return true;
+}
+
+double projected_relative_error(std::size_t n, const std::function<double(std::size_t)>& rel_err) {
   double sum = 0;
   for (std::size_t q = 4; q <= 8; ++q) {
     const std::size_t k = n * q / 8;
-    const double r = rel(k);
+    const double r = rel_err(k);
     if (!std::isfinite(r)) return std::numeric_limits<double>::infinity();
     sum += r * std::sqrt(static_cast<double>(k) / static_cast<double>(n));  // err ∝ 1/√k
   }

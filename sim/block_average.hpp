@@ -60,23 +60,46 @@ MeanError blocked_jackknife(const std::vector<const std::vector<double>*>& serie
 MeanError ratio_error(const std::vector<const std::vector<double>*>& series,
                       const std::function<double(const std::vector<double>&)>& f);
 
-/// The adaptive stop (Sampler::worst_relative_error, README "Adaptive stop against a fixed
-/// strain"). An error is one to stop on when it converged, or when its series of n entries spans
-/// ≥ 32 of its own τ_int estimates (the conservative error then has blocks of ≥ 8 τ_int at its
-/// 4-block level), and n ≥ 256 (enough levels to see τ_int at all). A series of 2–8 τ_int can
-/// look flat by chance: with 20 instead of 32, 2 % of AR(1) series of 2 τ_int passed at every
-/// prefix below, with 32 none of 400 (tests/sim/test_adaptive_stop.cpp).
+/// The series z_t = Σ_a ∂f/∂m_a (x_a,t − m_a) whose mean error is f(means)'s to first order (the
+/// delta method; Wolff 2004, sec. 3.2), the gradient by central differences at the means.
+std::vector<double> linearised(const std::vector<const std::vector<double>*>& series,
+                               const std::function<double(const std::vector<double>&)>& f);
+
+/// Integrated autocorrelation time in entries of the first n entries of `values` by Wolff's
+/// Γ-method (Comput. Phys. Commun. 156, 143 (2004)): the autocorrelation Γ(t) summed up to the
+/// automatic window W (the first W with exp(−W/τ(W)) − τ(W)/√(W m) < 0, eq. 52, S = 1.5), the
+/// mean-subtraction bias removed to leading order (C(W) (1 + (2W + 1)/m), eq. 49), on the series
+/// pooled into at most gamma_max_blocks equal blocks (the error of the mean is unchanged by the
+/// pooling; it bounds the cost at O(512 W) per look). τ = ½ (err / naive err)² with the naive
+/// error of the entries themselves, as MeanError::tau_int. +inf when the window never closes
+/// (W would exceed m/2: the series is too short for its correlations) or n < 2.
+inline constexpr std::size_t gamma_max_blocks = 512;
+double gamma_tau_int(const std::vector<double>& values, std::size_t n);
+
+/// The adaptive stop (engine revision 5; Sampler::worst_relative_error, README "Adaptive stop
+/// against a fixed strain"), in two parts: a series of n entries is resolved when each prefix of
+/// k = n/2, 5n/8, …, n entries has k ≥ 256 (enough levels to see τ_int at all) and spans ≥ 30 of
+/// its own Γ-method τ_int, and τ_int(n) ≤ 1.6 τ_int(n/2); then the prefix-averaged reported error
+/// is compared with the target. Why 30, from AR(1) series run as the engine runs them
+/// (tests/sim/test_adaptive_stop.cpp): no self-estimate of τ_int tells a series of 8 τ_int from
+/// one of 16 (at 8 τ_int the smallest Γ span k/τ̂ of the prefixes is 10.7 in the median, 27 at its
+/// 99th percentile; at 16 τ_int 14 and 32), so the span must sit in the tail of short series;
+/// with 25, 9 of 200 series of ≤ 8 τ_int with errors far below any target passed, with 30 one.
+/// Why the growth bound: while a series is shorter than its correlations its τ̂ grows ∝ n (the
+/// span then stays near 10); once it resolves them τ̂ is flat within its noise. `tau(k)` is the
+/// Γ-method τ_int of the first k entries (of the linearised series for a ratio).
 inline constexpr long long stop_min_entries = 256;
-inline constexpr double stop_min_span = 32;
-bool error_to_stop_on(const MeanError& m, std::size_t n);
+inline constexpr double stop_min_span = 30;
+inline constexpr double stop_max_tau_growth = 1.6;
+bool spans_enough(double tau_int, std::size_t n);  ///< n ≥ 256 and n ≥ 30 τ_int (τ_int finite)
+bool resolved(std::size_t n, const std::function<double(std::size_t)>& tau);
 
 /// The relative error the stop compares with its target at n entries: the mean over the prefixes
-/// of n/2, 5n/8, …, n entries of their relative error scaled to n entries, r(k) √(k/n).
-/// `rel(k)` is the relative error of the first k entries, +inf if it is not one to stop on. One
-/// look at a noisy error estimate stops on its downward fluctuations (optional stopping: over
-/// AR(1) realisations χ² = 1.6–1.7 at the first look below target); the prefixes average the
-/// estimate over the last doubling of the series (χ² 0.9–1.1), and need only the series itself,
-/// so a resumed run stops where an uninterrupted one does.
-double projected_relative_error(std::size_t n, const std::function<double(std::size_t)>& rel);
+/// of n/2, 5n/8, …, n entries of their reported relative error scaled to n entries, r(k) √(k/n);
+/// +inf if any is not finite. One look at a noisy error estimate stops on its downward
+/// fluctuations (optional stopping: over AR(1) realisations χ² = 1.6–1.7 at the first look below
+/// target); the prefixes average the estimate over the last doubling of the series. Both parts
+/// need only the stored series, so a resumed run stops where an uninterrupted one does.
+double projected_relative_error(std::size_t n, const std::function<double(std::size_t)>& rel_err);
 
 }  // namespace jamflow::sim

@@ -85,7 +85,14 @@ Derived derive(const Parameters& p);
 /// prefix of the series spans ≥ 32 τ_int, and compares the prefix-averaged error with the
 /// target (block_average.hpp): runs with target_rel_error > 0 stop elsewhere; fixed-strain
 /// runs are unchanged.
-inline constexpr int engine_revision = 4;
+/// Revision 5: the adaptive stop's span test uses Wolff's Γ-method τ_int (automatic window,
+/// bias-corrected) with a span of ≥ 30 at every prefix of the last doubling (was ≥ 32 of the
+/// conservative blocking τ_int, or a converged blocking error), and refuses a τ_int that grew
+/// by more than 1.6× over that doubling; the error compared with the target is still the
+/// prefix-averaged reported one (block_average.hpp; README "Adaptive stop against a fixed
+/// strain"): adaptive runs stop earlier (AR(1): 0.6–0.7× revision 4's length); fixed-strain
+/// runs keep their bits (the stop rule is not called when target_rel_error = 0).
+inline constexpr int engine_revision = 5;
 
 /// Engine version recorded in every run (outside the run's hash); a different value marks a
 /// run "stale". It names the revision, not the git commit, so unrelated commits keep runs.

@@ -145,32 +145,49 @@ nlohmann::json Sampler::observables(const Parameters& p, const Derived& d, doubl
 
 double Sampler::worst_relative_error(const Parameters& p, const Derived& d, double V) const {
   const Ratios r = ratios_of(p, d, V);
-  // The headline observables P*, η*, T, Z, collision rate (T* and the other ratios follow T, S).
-  std::vector<std::pair<std::size_t, std::function<MeanError(std::size_t)>>> errors;  // (entries, error of a prefix)
+  // The headline observables P*, η*, T, Z, collision rate (T* and the other ratios follow T, S),
+  // each with the Γ-method τ_int of a prefix (of the linearised series for the ratios, whose
+  // error is that series' to first order) and the prefix's reported relative error.
+  struct Headline {
+    std::size_t n;
+    std::function<double(std::size_t)> tau, rel_err;
+  };
+  std::vector<Headline> headlines;
   auto head = [](const Series& s, std::size_t k) {
     return std::vector<double>(s.values.begin(), s.values.begin() + static_cast<long>(k));
   };
-  if (flags.stress && !P.values.empty()) {
-    errors.emplace_back(P.values.size(), [&](std::size_t k) {
-      const auto Pk = head(P, k), Tk = head(T, k);
-      return ratio_error({&Pk, &Tk}, [&](const std::vector<double>& m) { return r.P_star(m); });
-    });
-    errors.emplace_back(S.values.size(), [&](std::size_t k) {
-      const auto Sk = head(S, k), Tk = head(T, k);
-      return ratio_error({&Sk, &Tk}, [&](const std::vector<double>& m) { return r.eta_star(m); });
-    });
-  }
+  auto rel = [](const MeanError& m) {
+    return m.mean != 0 ? std::abs(m.err / m.mean) : std::numeric_limits<double>::infinity();
+  };
   for (const Series* s : {&T, &Z, &rate}) {
     const bool on = s == &T ? flags.temperature : (s == &Z ? flags.contacts : flags.collisions);
-    if (on && !s->values.empty()) errors.emplace_back(s->values.size(), [&, s](std::size_t k) { return blocking_error(head(*s, k)); });
+    if (on && !s->values.empty())
+      headlines.push_back({s->values.size(), [s](std::size_t k) { return gamma_tau_int(s->values, k); },
+                           [&, s](std::size_t k) { return rel(blocking_error(head(*s, k))); }});
   }
+  auto ratio = [&](const Series* a, std::function<double(const std::vector<double>&)> f) {
+    headlines.push_back({a->values.size(),
+                         [&, a, f](std::size_t k) {
+                           const auto ak = head(*a, k), Tk = head(T, k);
+                           const std::vector<double> z = linearised({&ak, &Tk}, f);
+                           return gamma_tau_int(z, z.size());
+                         },
+                         [&, a, f](std::size_t k) {
+                           const auto ak = head(*a, k), Tk = head(T, k);
+                           return rel(ratio_error({&ak, &Tk}, f));
+                         }});
+  };
+  if (flags.stress && !P.values.empty()) {
+    ratio(&P, [&](const std::vector<double>& m) { return r.P_star(m); });
+    ratio(&S, [&](const std::vector<double>& m) { return r.eta_star(m); });
+  }
+  // The span tests first: they cost O(n) each, the errors (blocking, jackknife) several times
+  // that, and while any series is unresolved (most looks at mono) no error is needed.
+  for (const Headline& h : headlines)
+    if (!resolved(h.n, h.tau)) return std::numeric_limits<double>::infinity();
   double worst = 0;
-  for (const auto& [n, error] : errors) {
-    const double e = projected_relative_error(n, [&](std::size_t k) {
-      const MeanError m = error(k);
-      return error_to_stop_on(m, k) && m.mean != 0 ? std::abs(m.err / m.mean) : std::numeric_limits<double>::infinity();
-    });
-    worst = std::max(worst, e);
+  for (const Headline& h : headlines) {
+    worst = std::max(worst, projected_relative_error(h.n, h.rel_err));
     if (!std::isfinite(worst)) break;
   }
   return worst;

@@ -47,8 +47,8 @@ struct Sampler {
   /// The observables as {"mean", "err"} under the names of DESIGN.md §6.
   nlohmann::json observables(const Parameters& p, const Derived& d, double V) const;
   /// Largest relative error among the requested headline observables as the adaptive stop sees
-  /// it (projected_relative_error of errors to stop on, block_average.hpp); +inf while any of
-  /// them is not yet one to stop on.
+  /// it (projected_relative_error once every series is resolved, block_average.hpp); +inf while
+  /// any of them is not.
   double worst_relative_error(const Parameters& p, const Derived& d, double V) const;
   VelocityProfile profile(double L) const;
 };

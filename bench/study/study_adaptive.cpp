@@ -53,14 +53,15 @@ void analyse_adaptive(const Plan& plan, const std::map<std::string, RunRecord>& 
   std::ofstream ad(dir / "adaptive.csv"), per(dir / "adaptive_seeds.csv");
   ad << "state,target,seeds,stopped,adaptive_strain_mean,adaptive_strain_max,adaptive_cpu_s_mean,adaptive_worst_rel_max,"
         "adaptive_chi2dof_P,adaptive_chi2dof_eta,adaptive_chi2dof_T,adaptive_sd_P,adaptive_sd_eta,adaptive_sd_T,"
-        "fixed_strain_median,fixed_strain_max,fixed_cpu_s_median,fixed_cpu_s_max,seeds_adaptive_cheaper\n";
-  per << "state,seed,adaptive_strain,adaptive_cpu_s,fixed_strain,fixed_cpu_s\n";
+        "fixed_strain_median,fixed_strain_max,fixed_cpu_s_median,fixed_cpu_s_max,seeds_adaptive_cheaper,adaptive_cpu_s_line_mean\n";
+  per << "state,seed,adaptive_strain,adaptive_cpu_s,fixed_strain,fixed_cpu_s,adaptive_cpu_s_line\n";
   md << "\n#### adaptive stop (target " << tgt << ") against fixed strain (groups adaptive, adaptive_fixed)\n\n"
      << "| state | seeds stopped before strain_max | adaptive sampled strain mean (max) | CPU s/run | χ²/dof P* / η* / T* "
-        "| seed sd % P* / η* / T* | fixed strain, median (every) seed | CPU s/run | seeds where adaptive is cheaper |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
+        "| seed sd % P* / η* / T* | fixed strain, median (every) seed | CPU s/run | seeds where adaptive is cheaper "
+        "| adaptive CPU s/run on the fixed runs' cost line |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
   struct StateSums {
-    double adaptive_cpu = 0, icpt = 0, slope = 0, equil = 0;
+    double adaptive_cpu = 0, adaptive_line = 0, icpt = 0, slope = 0, equil = 0;
     int seeds = 0;
     double fixed_max = 0;
   };
@@ -102,12 +103,15 @@ void analyse_adaptive(const Plan& plan, const std::map<std::string, RunRecord>& 
     std::vector<double> fs, ad_strain;
     std::vector<Seeded> ad_list;
     int stopped = 0, cheaper = 0;
-    double cpu = 0, worst = 0;
+    // The CPU the adaptive runs would have cost on the fixed runs' cost line: the comparison in
+    // strain, free of a changed engine speed or load between the two sets of runs.
+    double cpu = 0, worst = 0, line = 0;
     for (const auto& [seed, s] : adaptive) {
       ad_list.push_back(s);
       const double cap = plan.find(s.run->key)->params.at("strain_max").get<double>();
       stopped += s.run->strain_sampled < cap - 1e-6;
       cpu += s.run->cpu_s / adaptive.size();
+      line += cost(s.equil, s.run->strain_sampled) / adaptive.size();
       worst = std::max(worst, s.run->worst_rel_error);
       ad_strain.push_back(s.run->strain_sampled);
       if (!fixed_strain.count(seed)) continue;
@@ -115,42 +119,43 @@ void analyse_adaptive(const Plan& plan, const std::map<std::string, RunRecord>& 
       fs.push_back(f);
       cheaper += s.run->cpu_s < cost(s.equil, f);
       per << st.name << ',' << seed << ',' << s.run->strain_sampled << ',' << s.run->cpu_s << ',' << f << ','
-          << cost(s.equil, f) << '\n';
+          << cost(s.equil, f) << ',' << cost(s.equil, s.run->strain_sampled) << '\n';
     }
     if (fs.empty()) continue;
     std::sort(fs.begin(), fs.end());
     const double f_med = fs[fs.size() / 2], f_max = fs.back(), equil = ad_list.front().equil;
     double s_mean = 0;
     for (double v : ad_strain) s_mean += v / ad_strain.size();
-    sum.adaptive_cpu = cpu * adaptive.size(), sum.seeds = static_cast<int>(adaptive.size()), sum.equil = equil,
+    sum.adaptive_cpu = cpu * adaptive.size(), sum.adaptive_line = line * adaptive.size(), sum.seeds = static_cast<int>(adaptive.size()), sum.equil = equil,
     sum.fixed_max = f_max;
     const double cP = chi2_dof(ad_list, "P_star"), cE = chi2_dof(ad_list, "eta_star"), cT = chi2_dof(ad_list, "T_star");
     const double sP = rel_sd(ad_list, "P_star"), sE = rel_sd(ad_list, "eta_star"), sT = rel_sd(ad_list, "T_star");
     ad << st.name << ',' << tgt << ',' << adaptive.size() << ',' << stopped << ',' << s_mean << ','
        << *std::max_element(ad_strain.begin(), ad_strain.end()) << ',' << cpu << ',' << worst << ',' << cP << ',' << cE
        << ',' << cT << ',' << sP << ',' << sE << ',' << sT << ',' << f_med << ',' << f_max << ',' << cost(equil, f_med)
-       << ',' << cost(equil, f_max) << ',' << cheaper << '\n';
+       << ',' << cost(equil, f_max) << ',' << cheaper << ',' << line << '\n';
     char buf[512];
     std::snprintf(buf, sizeof buf,
                   "| %s | %d of %zu | %.1f (%.1f) | %.3g | %.2f / %.2f / %.2f | %.2f / %.2f / %.2f | %.1f (%.1f) | %.3g (%.3g) | "
-                  "%d of %zu |\n",
+                  "%d of %zu | %.3g |\n",
                   st.name.c_str(), stopped, adaptive.size(), s_mean, *std::max_element(ad_strain.begin(), ad_strain.end()), cpu,
                   cP, cE, cT, 100 * sP, 100 * sE, 100 * sT, f_med, f_max, cost(equil, f_med), cost(equil, f_max), cheaper,
-                  fs.size());
+                  fs.size(), line);
     md << buf;
     for (const auto& [v, l] : fixed) fixed_by_state[st.name].push_back({v, l});
   }
   // One fixed strain for every state point must be that of the hardest seed of the hardest one.
-  double all_max = 0, ad_sum = 0, fixed_sum = 0;
+  double all_max = 0, ad_sum = 0, ad_line = 0, fixed_sum = 0;
   for (const auto& [name, s] : sums) all_max = std::max(all_max, s.fixed_max);
   for (const auto& [name, s] : sums) {
     ad_sum += s.adaptive_cpu;
+    ad_line += s.adaptive_line;
     fixed_sum += s.seeds * (s.icpt + s.slope * (s.equil + all_max));
   }
-  ad << "all,,,,,,," << ad_sum << ",,,,,,,," << all_max << ",," << fixed_sum << ",\n";
+  ad << "all,,,,,,," << ad_sum << ",,,,,,,," << all_max << ",," << fixed_sum << ",," << ad_line << "\n";
   char buf[256];
-  std::snprintf(buf, sizeof buf, "| all states and seeds, one fixed strain | | | %.4g (sum) | | | (%.1f) | %.4g (sum) | |\n",
-                ad_sum, all_max, fixed_sum);
+  std::snprintf(buf, sizeof buf, "| all states and seeds, one fixed strain | | | %.4g (sum) | | | (%.1f) | %.4g (sum) | | %.4g (sum) |\n",
+                ad_sum, all_max, fixed_sum, ad_line);
   md << buf;
   // Are the fixed runs' bars right? The same seeds at each fixed strain (mono T* needs ≳ 32 τ_int).
   md << "\n#### error-bar validation of the fixed runs of the adaptive comparison (χ²/dof over seeds)\n\n"

@@ -79,7 +79,12 @@ struct Builder {
     params["dispersity"] = s.dispersity;
     params["phi"] = s.phi;
     params["e"] = s.e;
-    const std::string key = job_key(params);
+    // An adaptive run's stop, hence its result, depends on the engine revision's stop rule
+    // (revisions 4 and 5 changed it, fixed-strain bits did not): its key names the revision, so
+    // runs.csv keeps each revision's adaptive lines apart and a new rule is measured afresh.
+    nlohmann::json identity = params;
+    if (params.value("target_rel_error", 0.0) > 0 && sim::engine_revision >= 5) identity["engine_revision"] = sim::engine_revision;
+    const std::string key = job_key(identity);
     group.keys.push_back(key);
     if (index.count(key)) return;
     // Validate now: a plan with a refused point fails before any CPU is spent.

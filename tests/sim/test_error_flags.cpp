@@ -37,9 +37,10 @@ TEST(ErrorFlags, EveryObservableHasItsFlagAndShortMonoTIsUnconverged) {
   EXPECT_EQ(s["T_err_converged"], s["T_star_err_converged"]);
 }
 
-// The stop rule (block_average.hpp, stop_min_span): the run may end before strain_max only
-// when each headline error, over the prefixes of the last doubling of its series, is below the
-// target and each prefix spans >= 32 of its own tau_int estimates (or converged). Mono T's tau_int
+// The stop rule (block_average.hpp, stop_min_span; revision 5): the run may end before
+// strain_max only when each headline error, over the prefixes of the last doubling of its
+// series, is below the target, each prefix spans >= 30 of its own (Gamma-method) tau_int
+// estimates and tau_int grew by at most 1.6x over the doubling. Mono T's tau_int
 // is a strain of ~1.5-4 (bench/study/correlation, N = 2401), so a sampled strain of 2 never
 // qualifies, however loose the target.
 TEST(ErrorFlags, AdaptiveStopNeverStopsOnASeriesOfAFewCorrelationTimes) {
@@ -52,8 +53,8 @@ TEST(ErrorFlags, AdaptiveStopNeverStopsOnASeriesOfAFewCorrelationTimes) {
 // Where the correlations are short (bidisperse phi = 0.80: tau_int of a strain ~0.25, so 64 of
 // them within strain 16) the stop fires before strain_max with every headline error at or below the target (the
 // prefix average may pass while the full series' own error is a little above it: bound 1.3x).
-// Measured: stopped at strain 16.48 of 40, errors 1.3 % (P*) … 2.1 % (Z) against 3 %: at this
-// N the span condition, not the target, decides.
+// Measured: stopped at strain 13.48 of 40 (revision 4: 16.48), errors 1.9 % (T) … 2.7 % (Z)
+// against 3 %.
 TEST(ErrorFlags, AdaptiveStopFiresWhereCorrelationsAreShort) {
   const nlohmann::json s = run(parameters_from_json({{"N", 256}, {"phi", 0.80}, {"e", 0.9}, {"dispersity", "bi"},
                                                      {"strain_equil", 1}, {"strain_sample", 0.5}, {"strain_max", 40},
