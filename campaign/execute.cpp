@@ -44,7 +44,9 @@ int execute(const std::vector<Campaign>& campaigns, const std::filesystem::path&
           break;
         default: break;
       }
-      if (run) jobs.push_back({r.id, r.params.value("predecessor", std::string()), interval, run_label(keys, r.params)});
+      if (run)
+        jobs.push_back({r.id, r.params.value("predecessor", std::string()), interval, run_label(keys, r.params),
+                        r.params.value("threads", 1)});
     }
   }
   fmt::print(stderr, "jamflow: {} run(s): {} done, {} to run{}{}{}\n", total, done, jobs.size(),

@@ -19,6 +19,7 @@ struct Job {
   std::string predecessor;  ///< continuation: must be done before this one starts
   double checkpoint_interval_s = 300;
   nlohmann::json label;     ///< a few parameters, for log lines
+  int threads = 1;          ///< OpenMP threads the run asks for (parameter `threads`)
 };
 
 /// Short "phi=0.8 tau_c=0.00111 ..." text of a run's label.
@@ -34,6 +35,18 @@ nlohmann::json run_label(const std::set<std::string>& keys, const nlohmann::json
 /// Argument vector of `jamflow worker` for the given runs.
 std::vector<std::string> worker_arguments(const std::filesystem::path& binary, const std::filesystem::path& ws,
                                           double checkpoint_interval_s, const ExecuteOptions& o);
+
+/// Whether the local workers should wait passively at OpenMP barriers: when `concurrent` runs
+/// of up to `max_threads` threads each would put more threads than `cores` on the machine, the
+/// default (spinning) waits make a thread without a core stall its partner at every barrier of
+/// every step. Measured on 2 cores, two 2-thread runs of N = 20000 at once: 7.3e7 particle-steps/s
+/// together spinning, 2.5e8 passive (README "Threads and --jobs"). Not when the user chose a
+/// policy (OMP_WAIT_POLICY set), and not for one-thread runs (they open no OpenMP region).
+bool workers_wait_passively(int concurrent, int max_threads, unsigned cores, bool user_chose_policy);
+
+/// The environment a worker starts with: `base` (NAME=VALUE entries), plus
+/// OMP_WAIT_POLICY=passive when `passive`.
+std::vector<std::string> worker_environment(const char* const* base, bool passive);
 
 /// Runs the jobs with up to options.jobs worker processes. Exit code as execute().
 int execute_local(const std::vector<Job>& jobs, const std::filesystem::path& ws, const ExecuteOptions& options);

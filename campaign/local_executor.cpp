@@ -1,6 +1,7 @@
 // The local executor: up to --jobs `jamflow worker` child processes, one run each. Child
 // processes (rather than threads) give each run its own flock, isolate a crash or SIGKILL to
 // one run, and execute exactly the code a SLURM array task executes.
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -10,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <map>
 #include <thread>
@@ -35,17 +37,21 @@ extern "C" void on_parent_signal(int sig) { parent_stop.store(sig); }
 
 constexpr int exit_busy = 75;  // worker: the run is locked by another process
 
-pid_t spawn(const std::vector<std::string>& args) {
+/// Starts `args` with the environment `env` (both prepared before the fork: nothing after it
+/// allocates).
+pid_t spawn(const std::vector<std::string>& args, const std::vector<std::string>& env) {
+  std::vector<char*> argv, envp;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  for (const auto& e : env) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid != 0) return pid;
   // Die with the parent: a SIGKILLed `jamflow run` must not leave runs computing unseen.
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (::getppid() != parent) ::_exit(137);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  ::execv(argv[0], argv.data());
+  ::execve(argv[0], argv.data(), envp.data());
   ::_exit(127);
 }
 
@@ -90,6 +96,28 @@ nlohmann::json run_label(const std::set<std::string>& keys, const nlohmann::json
   return label;
 }
 
+bool workers_wait_passively(int concurrent, int max_threads, unsigned cores, bool user_chose_policy) {
+  if (user_chose_policy || max_threads <= 1) return false;
+  return static_cast<long long>(concurrent) * max_threads > static_cast<long long>(cores);
+}
+
+std::vector<std::string> worker_environment(const char* const* base, bool passive) {
+  std::vector<std::string> env;
+  for (const char* const* e = base; e && *e; ++e) env.emplace_back(*e);
+  if (passive) env.emplace_back("OMP_WAIT_POLICY=passive");
+  return env;
+}
+
+namespace {
+/// Cores this process may run on (its affinity mask: what a cgroup or taskset left it).
+unsigned usable_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) return static_cast<unsigned>(CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+}  // namespace
+
 std::vector<std::string> worker_arguments(const fs::path& binary, const fs::path& ws, double interval,
                                           const ExecuteOptions& o) {
   std::vector<std::string> a = {binary.string(), "worker", "--workspace", ws.string(), "--checkpoint-interval",
@@ -132,6 +160,17 @@ int execute_local(const std::vector<Job>& jobs, const fs::path& ws, const Execut
   };
   const std::size_t total = jobs.size();
 
+  int max_threads = 1;
+  for (const Job& j : jobs) max_threads = std::max(max_threads, j.threads);
+  const int concurrent = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(1, o.jobs)), total));
+  const unsigned cores = usable_cores();
+  const bool passive = workers_wait_passively(concurrent, max_threads, cores, std::getenv("OMP_WAIT_POLICY") != nullptr);
+  if (passive)
+    log(fmt::format("jamflow: {} run(s) at once of up to {} threads on {} core(s): the workers wait passively at "
+                    "OpenMP barriers (OMP_WAIT_POLICY=passive; set OMP_WAIT_POLICY to choose otherwise)",
+                    concurrent, max_threads, cores));
+  const std::vector<std::string> environment = worker_environment(environ, passive);
+
   while (!pending.empty() || !active.empty() || !elsewhere.empty()) {
     if (const int sig = parent_stop.load(); sig && !forwarded) {
       // The terminal already sent SIGINT to the workers; a SIGTERM to this process alone
@@ -160,7 +199,7 @@ int execute_local(const std::vector<Job>& jobs, const fs::path& ws, const Execut
       }
       auto args = worker_arguments(binary, ws, job.checkpoint_interval_s, o);
       args.push_back(job.id);
-      const pid_t pid = spawn(args);
+      const pid_t pid = spawn(args, environment);
       if (pid < 0) {
         pending.push_front(job);
         break;

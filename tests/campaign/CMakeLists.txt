@@ -2,6 +2,7 @@
 # and tiny engine runs) after; the SLURM end-to-end test starts a real single-node cluster.
 jamflow_test(campaign_unit_tests
   SOURCES test_run_id.cpp test_expansion.cpp test_validation.cpp test_workspace.cpp test_index_freshness.cpp
+    test_worker_policy.cpp
   LIBS jamflow_campaign jamflow_sim jamflow_hdf5 fmt::fmt
   LABELS campaign
   TIMEOUT 120)
