@@ -102,7 +102,7 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
     throw std::logic_error("no group " + name);
   };
   auto reference_of = [&](const Group& g, const std::string& state) {
-    return find_cell(g.reference_group.empty() ? g.name : g.reference_group, state, g.reference_value);
+    return find_cell(g.reference_group.empty() ? g.name : g.reference_group, state, g.reference_for(state));
   };
   // Bias of a cell against its group's reference, relative to the reference mean.
   auto bias_of = [&](const Cell& c, const std::string& obs) {
@@ -141,7 +141,9 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
         "over seeds, sd), truth = Δt 0.02 at the largest N.\n";
   for (const Group& g : plan.groups) {
     md << "\n#### " << g.name << " (knob " << g.knob << ", reference "
-       << (g.reference_group.empty() ? g.name : g.reference_group) << " = " << g.reference_value << ")\n\n"
+       << (g.reference_group.empty() ? g.name : g.reference_group) << " = " << g.reference_value;
+    for (const auto& [state, v] : g.reference_by_state) md << ", " << v << " at " << state;
+    md << ")\n\n"
        << "| state | " << g.knob << " | seeds | P* bias % | η* bias % | T* bias % | P* err/run % | η* err/run % | "
           "T* err/run % | P* vs truth % | CPU s/run | wall s/run | particle-steps/run |\n"
           "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";

@@ -5,6 +5,7 @@
 //
 //   study --scale small|full --out DIR [--jobs 2] [--only GROUP] [--plan] [--analyse-only]
 //
+// --plan prints the estimated cost by group and state point (with --out, what is still to run).
 // DIR/runs.csv is appended to as runs finish, and jobs already in it are skipped, so an
 // interrupted study continues where it stopped.
 
@@ -137,9 +138,9 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  Plan plan;
+  Plan plan, full;  // `full`: the whole plan, for the analysis of DIR (--only runs a part of it)
   try {
-    plan = make_plan(scale);
+    plan = full = make_plan(scale);
     if (!only.empty()) {
       // One group's runs only (e.g. re-measuring the threads cost on a changed engine).
       std::set<std::string> keep;
@@ -158,12 +159,24 @@ int main(int argc, char** argv) {
                estimate, sim::engine_version().c_str());
   if (plan_only) {
     // Cost by group and state point; a job shared by groups counts in the first that lists it.
+    // With --out, also what is still to run there (jobs not yet in DIR/runs.csv).
+    const auto cached = out_dir.empty() ? std::map<std::string, RunRecord>{}
+                                        : read_runs(std::filesystem::path(out_dir) / "runs.csv");
     std::map<std::string, bool> counted;
     for (const Group& g : plan.groups) {
-      std::map<std::string, double> by_state;
+      std::map<std::string, std::pair<double, int>> by_state, todo;
       for (const std::string& key : g.keys)
-        if (const Job* j = plan.find(key); j && !counted[key]) counted[key] = true, by_state[j->state] += j->estimated_cpu_s;
-      for (const auto& [state, cpu] : by_state) std::fprintf(stderr, "  %-12s %-20s %7.0f CPU s\n", g.name.c_str(), state.c_str(), cpu);
+        if (const Job* j = plan.find(key); j && !counted[key]) {
+          counted[key] = true;
+          by_state[j->state].first += j->estimated_cpu_s, ++by_state[j->state].second;
+          if (!cached.count(key)) todo[j->state].first += j->estimated_cpu_s, ++todo[j->state].second;
+        }
+      for (const auto& [state, cpu] : by_state)
+        if (out_dir.empty())
+          std::fprintf(stderr, "  %-14s %-20s %7.0f CPU s\n", g.name.c_str(), state.c_str(), cpu.first);
+        else
+          std::fprintf(stderr, "  %-14s %-20s %7.0f CPU s, %3d runs; to run: %3d, %7.0f CPU s\n", g.name.c_str(),
+                       state.c_str(), cpu.first, cpu.second, todo[state].second, todo[state].first);
     }
     return 0;
   }
@@ -206,6 +219,8 @@ int main(int argc, char** argv) {
     // Multi-threaded runs alone: their process CPU time is then theirs only.
     for (const Job* j : alone) record(run_job(*j));
   }
-  analyse(plan, runs, out_dir);
+  // The whole plan's analysis of everything in runs.csv, so --only GROUP does not leave tables.md
+  // and knobs.csv with that group alone.
+  analyse(full, runs, out_dir);
   return 0;
 }

@@ -31,11 +31,15 @@ struct Scale {
   double threads_equil, threads_sample;
   double adaptive_target, adaptive_max;
   int adaptive_seeds;
-  /// Transient of the adaptive group and its fixed-strain runs at mono e = 0.99, where T relaxes
-  /// from ~4 % above its steady value over a strain of ~10 (bench/study/correlation), and the
+  /// Transient at mono e = 0.99 of every group built on the base runs (Δt, calibration, N,
+  /// sampling, skin, windows, adaptive and its fixed runs): T relaxes from ~4 % above its steady
+  /// value and swings by ±4 % from seed to seed over strain 2–8 before it settles by ~10
+  /// (bench/study/correlation), so `equil` would leave that in the sampled series: mono T*'s bars
+  /// were 3–5.5× too small at strain 8 with it, 1.3–3.5× with this (the rest is the length, strain
+  /// 8 = 2–6 τ_int). The transient and τ_c* = 1.11e-4 scans set their own. Then the
   /// fixed sampled strains the adaptive runs are compared with (the longest gives the c of
   /// error ≈ c / √strain: the strain-4 and -8 sampling runs are too short for mono T's τ_int ≈ 2).
-  double adaptive_equil_mono;
+  double equil_mono;
   std::vector<double> adaptive_fixed;
   int stiff_N;                      ///< τ_c* = 1.11e-4 Δt scan
   double stiff_equil, stiff_sample;
@@ -43,6 +47,8 @@ struct Scale {
   std::vector<std::string> stiff_states;
   /// One trajectory (seed 1) cut into consecutive windows of `window_sample`: the runs replay it
   /// with growing strain_equil, so their scatter is the trajectory's own, free of seed memory.
+  /// The starts are those of the bidisperse trajectory; at mono they are shifted by
+  /// equil_mono − equil, so the first window starts where the base runs' sampling does.
   std::vector<double> window_starts;
   double window_sample;
   std::vector<std::string> window_states;
@@ -98,10 +104,13 @@ struct Builder {
   }
 };
 
-nlohmann::json base_params(const Scale& sc, int seed) {
+/// Transient of the base runs of state point `s` (see Scale::equil_mono).
+double equil_of(const Scale& sc, const StatePoint& s) { return s.dispersity == "mono" ? sc.equil_mono : sc.equil; }
+
+nlohmann::json base_params(const Scale& sc, const StatePoint& s, int seed) {
   return {{"N", sc.N_base}, {"tau_c", tau_c_main}, {"dt", 0.2}, {"skin", 0.2},
           {"restitution_calibration", "none"}, {"threads", 1}, {"seed", seed},
-          {"strain_equil", sc.equil}, {"strain_sample", sc.sample}};
+          {"strain_equil", equil_of(sc, s)}, {"strain_sample", sc.sample}};
 }
 
 }  // namespace
@@ -112,6 +121,11 @@ std::string job_key(const nlohmann::json& params) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
+}
+
+double Group::reference_for(const std::string& state) const {
+  auto it = reference_by_state.find(state);
+  return it == reference_by_state.end() ? reference_value : it->second;
 }
 
 const Job* Plan::find(const std::string& key) const {
@@ -127,6 +141,7 @@ Plan make_plan(const std::string& scale) {
   b.plan.states = state_points;
   b.plan.adaptive_target = sc.adaptive_target;
   b.plan.strain_equil = sc.equil;
+  b.plan.strain_equil_mono = sc.equil_mono;
   b.plan.N_base = sc.N_base;
   Group dt{"dt", "dt", "", 0.02, {}}, dt_discrete{"dt_discrete", "dt", "dt", 0.02, {}};
   Group N{"N", "N", "", static_cast<double>(sc.N_seeds.back().first), {}};
@@ -141,12 +156,12 @@ Plan make_plan(const std::string& scale) {
   for (const StatePoint& s : state_points) {
     for (int seed = 1; seed <= sc.seeds; ++seed) {
       for (const double v : {0.02, 0.05, 0.1, 0.2, 0.3, 0.4}) {
-        auto p = base_params(sc, seed);
+        auto p = base_params(sc, s, seed);
         p["dt"] = v;
         b.add(dt, s, p);
       }
       for (const double v : {0.1, 0.2, 0.3, 0.4}) {
-        auto p = base_params(sc, seed);
+        auto p = base_params(sc, s, seed);
         p["dt"] = v;
         p["restitution_calibration"] = "discrete";
         b.add(dt_discrete, s, p);
@@ -154,41 +169,41 @@ Plan make_plan(const std::string& scale) {
     }
     for (const auto& [n, seeds] : sc.N_seeds)
       for (int seed = 1; seed <= seeds; ++seed) {
-        auto p = base_params(sc, seed);
+        auto p = base_params(sc, s, seed);
         p["N"] = n;
         b.add(N, s, p);
       }
     for (int seed = 1; seed <= sc.transient_seeds; ++seed)
       for (const double v : sc.equils) {
-        auto p = base_params(sc, seed);
+        auto p = base_params(sc, s, seed);
         p["strain_equil"] = v;
         p["strain_sample"] = sc.transient_sample;
         b.add(transient, s, p);
       }
     for (int seed = 1; seed <= sc.sampling_seeds; ++seed)
       for (const double v : sc.samples) {
-        auto p = base_params(sc, seed);
+        auto p = base_params(sc, s, seed);
         p["strain_sample"] = v;
         b.add(sampling, s, p);
       }
     for (int seed = 1; seed <= sc.skin_seeds; ++seed)
       for (const double v : sc.skins) {
-        auto p = base_params(sc, seed);
+        auto p = base_params(sc, s, seed);
         p["skin"] = v;
         p["strain_sample"] = sc.skin_sample;
         b.add(skin, s, p);
       }
-    const double adaptive_equil = s.dispersity == "mono" ? sc.adaptive_equil_mono : sc.equil;
+    const double adaptive_equil = equil_of(sc, s);
     for (int seed = 1; seed <= sc.adaptive_seeds; ++seed) {
       // The minimum sampled strain is one adaptive check, so the error bar alone decides.
-      auto p = base_params(sc, seed);
+      auto p = base_params(sc, s, seed);
       p["strain_equil"] = adaptive_equil;
       p["strain_sample"] = 0.5;
       p["strain_max"] = sc.adaptive_max;
       p["target_rel_error"] = sc.adaptive_target;
       b.add(adaptive, s, p);
       for (const double v : sc.adaptive_fixed) {
-        auto q = base_params(sc, seed);
+        auto q = base_params(sc, s, seed);
         q["strain_equil"] = adaptive_equil;
         q["strain_sample"] = v;
         b.add(adaptive_fixed, s, q);
@@ -196,7 +211,7 @@ Plan make_plan(const std::string& scale) {
     }
     if (s.name == "bi_phi0.80_e0.9")
       for (const int t : {1, 2}) {
-        auto p = base_params(sc, 1);
+        auto p = base_params(sc, s, 1);
         p["N"] = sc.threads_N;
         p["threads"] = t;
         p["strain_equil"] = sc.threads_equil;
@@ -206,7 +221,7 @@ Plan make_plan(const std::string& scale) {
     if (std::find(sc.stiff_states.begin(), sc.stiff_states.end(), s.name) != sc.stiff_states.end())
       for (int seed = 1; seed <= sc.stiff_seeds; ++seed)
         for (const double v : {0.02, 0.1, 0.2, 0.4}) {
-          auto p = base_params(sc, seed);
+          auto p = base_params(sc, s, seed);
           p["N"] = sc.stiff_N;
           p["tau_c"] = tau_c_stiff;
           p["dt"] = v;
@@ -216,12 +231,14 @@ Plan make_plan(const std::string& scale) {
         }
     if (std::find(sc.window_states.begin(), sc.window_states.end(), s.name) != sc.window_states.end())
       for (const double v : sc.window_starts) {
-        auto p = base_params(sc, 1);
-        p["strain_equil"] = v;
+        auto p = base_params(sc, s, 1);
+        p["strain_equil"] = v + equil_of(sc, s) - sc.equil;
         p["strain_sample"] = sc.window_sample;
         b.add(windows, s, p);
       }
   }
+  for (const StatePoint& s : state_points)
+    if (equil_of(sc, s) != sc.equil) windows.reference_by_state[s.name] = sc.window_starts.back() + equil_of(sc, s) - sc.equil;
   b.plan.groups = {dt, dt_discrete, N, transient, sampling, skin, threads, adaptive, adaptive_fixed, stiff, windows};
   // Longest first, so two workers finish together.
   std::stable_sort(b.plan.jobs.begin(), b.plan.jobs.end(),

@@ -6,6 +6,7 @@
 // parameters, so a run shared by two groups (e.g. the Δt = 0.2 base) is made once.
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,9 @@ struct Group {
   std::string reference_group;
   double reference_value = 0;
   std::vector<std::string> keys;  ///< its jobs (indices into Plan::jobs by key)
+  /// Per-state exceptions to reference_value (the mono windows start later, see the plan).
+  std::map<std::string, double> reference_by_state = {};
+  double reference_for(const std::string& state) const;
 };
 
 struct Plan {
@@ -44,7 +48,8 @@ struct Plan {
   std::vector<Job> jobs;   ///< unique by key, most expensive first
   std::vector<Group> groups;
   double adaptive_target = 0;  ///< target_rel_error of the adaptive group
-  double strain_equil = 0;     ///< transient of the base runs (adaptive and fixed alike)
+  double strain_equil = 0;     ///< transient of the bidisperse base runs (adaptive and fixed alike)
+  double strain_equil_mono = 0;  ///< transient of the mono base runs (T relaxes longer at e = 0.99)
   int N_base = 0;              ///< N of the base runs
   const Job* find(const std::string& key) const;
 };
