@@ -40,6 +40,12 @@ struct Scale {
   /// fixed sampled strains the adaptive runs are compared with (the longest gives the c of
   /// error ≈ c / √strain: the strain-4 and -8 sampling runs are too short for mono T's τ_int ≈ 2).
   double equil_mono;
+  /// Sampled strain of the mono base runs of the Δt, calibration and N groups (their Δt = 0.02
+  /// and N = 20000 references alike): at strain 8 mono T*'s bars were 2.6–2.9× too small
+  /// (χ²/dof 8.6 Δt, 6.8 N); at 16 they are 1.7–1.8× small there (χ²/dof 3.4, 2.9; 2.3 for the
+  /// calibrated Δt scan), though 6 seeds of adaptive_fixed at the same strains gave 0.86. The
+  /// sampling, skin, windows and adaptive groups set their own sampled strain.
+  double sample_mono;
   std::vector<double> adaptive_fixed;
   int stiff_N;                      ///< τ_c* = 1.11e-4 Δt scan
   double stiff_equil, stiff_sample;
@@ -57,12 +63,12 @@ struct Scale {
 Scale scale_named(const std::string& name) {
   if (name == "small")
     return {256, 0.5, 1.0, 2, {{128, 2}, {256, 2}, {512, 2}}, {0, 0.5}, 1.0, 2, {0.5, 1.0}, 3,
-            {0.2, 0.4}, 0.5, 1, 1024, 0.2, 0.5, 0.05, 4, 2, 0.5, {1.0, 2.0}, 128, 0.2, 0.3, 1, {"bi_phi0.80_e0.9"},
+            {0.2, 0.4}, 0.5, 1, 1024, 0.2, 0.5, 0.05, 4, 2, 0.5, 1.0, {1.0, 2.0}, 128, 0.2, 0.3, 1, {"bi_phi0.80_e0.9"},
             {0.5, 1.5}, 1.0, {"mono_phi0.50_e0.99"}};
   if (name == "full")
     return {2401, 2.0, 8.0, 3, {{256, 8}, {1024, 4}, {2401, 3}, {8000, 2}, {20000, 1}},
             {0, 0.5, 1, 2, 4}, 4.0, 3, {0.5, 1, 2, 4, 8}, 6, {0.1, 0.2, 0.3, 0.5}, 4.0, 2,
-            20000, 1.0, 2.0, 0.01, 250.0, 6, 12.0, {16.0, 64.0}, 512, 1.0, 2.0, 2, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"},
+            20000, 1.0, 2.0, 0.01, 250.0, 6, 12.0, 16.0, {16.0, 64.0}, 512, 1.0, 2.0, 2, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"},
             {2, 10, 18, 26, 34, 42}, 8.0, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"}};
   throw std::invalid_argument("scale must be small or full, not " + name);
 }
@@ -106,11 +112,13 @@ struct Builder {
 
 /// Transient of the base runs of state point `s` (see Scale::equil_mono).
 double equil_of(const Scale& sc, const StatePoint& s) { return s.dispersity == "mono" ? sc.equil_mono : sc.equil; }
+/// Sampled strain of the base runs of state point `s` (see Scale::sample_mono).
+double sample_of(const Scale& sc, const StatePoint& s) { return s.dispersity == "mono" ? sc.sample_mono : sc.sample; }
 
 nlohmann::json base_params(const Scale& sc, const StatePoint& s, int seed) {
   return {{"N", sc.N_base}, {"tau_c", tau_c_main}, {"dt", 0.2}, {"skin", 0.2},
           {"restitution_calibration", "none"}, {"threads", 1}, {"seed", seed},
-          {"strain_equil", equil_of(sc, s)}, {"strain_sample", sc.sample}};
+          {"strain_equil", equil_of(sc, s)}, {"strain_sample", sample_of(sc, s)}};
 }
 
 }  // namespace
