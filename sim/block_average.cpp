@@ -101,7 +101,6 @@ MeanError blocking_error(const std::vector<double>& values) {
     r.err = curve[opt].err;
     for (int k = opt + 1; k < levels && curve[k].blocks >= plateau_err_blocks; ++k)
       if (curve[k].err > r.err) r.err = curve[k].err, r.level = k;
-    r.tau_int = 0.5 * (r.err / naive) * (r.err / naive);
     return r;
   }
   // Not converged: the correlation time is not small against the series. A conservative error
@@ -114,7 +113,6 @@ MeanError blocking_error(const std::vector<double>& values) {
     if (e > r.err) r.err = e, r.level = k;
   }
   r.inflation = r.err / curve[r.level].err;
-  r.tau_int = 0.5 * (r.err / naive) * (r.err / naive);
   return r;
 }
 
@@ -194,7 +192,6 @@ MeanError ratio_error(const std::vector<const std::vector<double>*>& series,
   r.err *= lin.inflation;
   r.converged = lin.converged;
   r.inflation = lin.inflation;
-  r.tau_int = lin.tau_int;
   return r;
 }
 

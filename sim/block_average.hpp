@@ -29,9 +29,6 @@ struct MeanError {
   int level = 0;           ///< blocking level the error comes from: blocks of 2^level entries
   bool converged = true;   ///< the blocking curve reached a plateau (see blocking_error)
   double inflation = 1;    ///< err / (the plain blocking error at `level`), ≥ 1 when unconverged
-  /// Integrated autocorrelation time in entries implied by err: ½ (err / naive err)², since
-  /// err² = 2 τ_int σ² / n for n ≫ τ_int (the naive error σ / √n assumes independent entries).
-  double tau_int = 0.5;
 };
 
 /// Blocking parameters (Flyvbjerg & Petersen 1989; Lee et al., PRE 83, 066706 (2011)).
@@ -71,8 +68,8 @@ std::vector<double> linearised(const std::vector<const std::vector<double>*>& se
 /// mean-subtraction bias removed to leading order (C(W) (1 + (2W + 1)/m), eq. 49), on the series
 /// pooled into at most gamma_max_blocks equal blocks (the error of the mean is unchanged by the
 /// pooling; it bounds the cost at O(512 W) per look). τ = ½ (err / naive err)² with the naive
-/// error of the entries themselves, as MeanError::tau_int. +inf when the window never closes
-/// (W would exceed m/2: the series is too short for its correlations) or n < 2.
+/// error of the entries themselves (err² = 2 τ_int σ² / n for n ≫ τ_int). +inf when the window
+/// never closes (W would exceed m/2: the series is too short for its correlations) or n < 2.
 inline constexpr std::size_t gamma_max_blocks = 512;
 double gamma_tau_int(const std::vector<double>& values, std::size_t n);
 

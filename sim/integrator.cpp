@@ -16,26 +16,7 @@
 namespace jamflow::sim {
 namespace {
 
-/// Adds the force buffers of chunks 1 … chunks−1 into fx, fy for particles [begin, end), in
-/// chunk order, and zeroes them for the next evaluation.
-JAMFLOW_KICK_CLONES void add_buffers(State& s, int chunks, int begin, int end) {
-  const std::size_t n = static_cast<std::size_t>(s.N);
-  double* __restrict fx = s.fx.data();
-  double* __restrict fy = s.fy.data();
-  for (int c = 1; c < chunks; ++c) {
-    double* __restrict bx = s.thread_fx.data() + (c - 1) * n;
-    double* __restrict by = s.thread_fy.data() + (c - 1) * n;
-#pragma omp simd
-    for (int k = begin; k < end; ++k) {
-      fx[k] += bx[k];
-      fy[k] += by[k];
-      bx[k] = 0;
-      by[k] = 0;
-    }
-  }
-}
-
-/// The same for a split evaluation (pair_forces_chunk with buffers): only the shared
+/// add_thread_buffers (pair_forces.hpp) for a split evaluation (pair_forces_chunk with buffers): only the shared
 /// particles have anything in the buffers.
 void add_shared(State& s, int chunks, int begin, int end) {
   const std::size_t n = static_cast<std::size_t>(s.N);
@@ -61,7 +42,7 @@ bool split_forces(int chunks) { return chunks > 1 && chunks <= 254; }
 
 void add_chunk_forces(State& s, int chunks, int begin, int end) {
   if (split_forces(chunks)) add_shared(s, chunks, begin, end);
-  else add_buffers(s, chunks, begin, end);
+  else add_thread_buffers(s, chunks, begin, end);
 }
 
 /// Half kick and drift of particles [begin, end), after the last step's pending half kick

@@ -55,18 +55,34 @@ void assign_force_owners(State& s, int chunks) {
     std::uint8_t& o = list.force_owner[p];
     o = o == no_owner || o == c ? c : shared_owner;
   };
-  const std::size_t n_in = list.interior, n_out = list.i.size() - n_in;
-  for (int c = 0; c < chunks; ++c) {  // the cut of pair_loop.hpp's chunk()
+  for (int c = 0; c < chunks; ++c) {
     const auto owner = static_cast<std::uint8_t>(c);
-    for (std::size_t k = n_in * c / chunks; k < n_in * (c + 1) / chunks; ++k) mark(list.i[k], owner), mark(list.j[k], owner);
-    for (std::size_t k = n_in + n_out * c / chunks; k < n_in + n_out * (c + 1) / chunks; ++k)
-      mark(list.i[k], owner), mark(list.j[k], owner);
+    const PairChunk r = pair_chunk(list, c, chunks);
+    for (std::size_t k = r.begin; k < r.end; ++k) mark(list.i[k], owner), mark(list.j[k], owner);
+    for (std::size_t k = r.image_begin; k < r.image_end; ++k) mark(list.i[k], owner), mark(list.j[k], owner);
   }
   list.shared.clear();
   for (int p = 0; p < s.N; ++p)
     if (list.force_owner[p] == shared_owner) list.shared.push_back(p);
   list.owner_chunks = chunks;
   list.owner_build = list.builds;
+}
+
+void add_thread_buffers(State& s, int chunks, int begin, int end) {
+  const std::size_t n = static_cast<std::size_t>(s.N);
+  double* __restrict fx = s.fx.data();
+  double* __restrict fy = s.fy.data();
+  for (int c = 1; c < chunks; ++c) {
+    double* __restrict bx = s.thread_fx.data() + (c - 1) * n;
+    double* __restrict by = s.thread_fy.data() + (c - 1) * n;
+#pragma omp simd
+    for (int k = begin; k < end; ++k) {
+      fx[k] += bx[k];
+      fy[k] += by[k];
+      bx[k] = 0;
+      by[k] = 0;
+    }
+  }
 }
 
 void reserve_thread_buffers(State& s, int chunks) {
@@ -97,12 +113,8 @@ PairSums compute_pair_forces(State& s, const SpringDashpot& law, bool virial, bo
       double* by = c == 0 ? s.fy.data() : s.thread_fy.data() + (c - 1) * n;
       part[c] = pair_forces_chunk(s, ps, c, chunks, bx, by);
     }
-#pragma omp for schedule(static)
-    for (std::size_t k = 0; k < n; ++k)
-      for (int c = 1; c < chunks; ++c) {
-        s.fx[k] += s.thread_fx[(c - 1) * n + k], s.thread_fx[(c - 1) * n + k] = 0;
-        s.fy[k] += s.thread_fy[(c - 1) * n + k], s.thread_fy[(c - 1) * n + k] = 0;
-      }
+#pragma omp for schedule(static, 1)
+    for (int c = 0; c < chunks; ++c) add_thread_buffers(s, chunks, s.N * c / chunks, s.N * (c + 1) / chunks);
   }
   PairSums sums = part[0];
   for (int c = 1; c < chunks; ++c) sums.add(part[c]);

@@ -63,6 +63,21 @@ PairStep pair_step(const State& s, double offset, long long wraps, std::uint8_t 
 PairSums pair_forces_chunk(State& s, const PairStep& ps, int c, int chunks, double* fx, double* fy,
                            double* bx = nullptr, double* by = nullptr);
 
+/// The pairs of chunk c of `chunks`: each segment of the list (interior, then image pairs) cut
+/// into equal parts. The one cut the pair loop, the force owners and nothing else use.
+struct PairChunk {
+  std::size_t begin, end, image_begin, image_end;
+};
+inline PairChunk pair_chunk(const NeighbourList& list, int c, int chunks) {
+  const std::size_t n_in = list.interior, n_out = list.i.size() - n_in;
+  const auto k = static_cast<std::size_t>(c), m = static_cast<std::size_t>(chunks);
+  return {n_in * k / m, n_in * (k + 1) / m, n_in + n_out * k / m, n_in + n_out * (k + 1) / m};
+}
+
+/// Adds the force buffers of chunks 1 … chunks−1 into fx, fy for particles [begin, end), in
+/// chunk order, and zeroes them for the next evaluation.
+void add_thread_buffers(State& s, int chunks, int begin, int end);
+
 inline constexpr std::uint8_t no_owner = 254, shared_owner = 255;
 
 /// Sets list.force_owner and list.shared for the current list cut into `chunks` (≤ 254) as

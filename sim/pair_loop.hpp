@@ -105,12 +105,12 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
 template <bool Virial, bool Track, bool Split>
 PairSums chunk(State& s, const PairStep& ps, int c, int chunks, double* fx, double* fy, const SplitTarget& split) {
   PairSums sums;
-  const std::size_t n_in = s.list.interior, n_out = s.list.i.size() - n_in;
+  const PairChunk k = pair_chunk(s.list, c, chunks);
   std::uint8_t* touching = s.list.in_contact.data();
-  pair_range<Virial, Track, false, Split>(s, touching, ps.zeta, ps.stamp, ps.images, n_in * c / chunks,
-                                          n_in * (c + 1) / chunks, fx, fy, split, sums);
-  pair_range<Virial, Track, true, Split>(s, touching, ps.zeta, ps.stamp, ps.images, n_in + n_out * c / chunks,
-                                         n_in + n_out * (c + 1) / chunks, fx, fy, split, sums);
+  pair_range<Virial, Track, false, Split>(s, touching, ps.zeta, ps.stamp, ps.images, k.begin, k.end, fx, fy, split,
+                                          sums);
+  pair_range<Virial, Track, true, Split>(s, touching, ps.zeta, ps.stamp, ps.images, k.image_begin, k.image_end, fx,
+                                         fy, split, sums);
   return sums;
 }
 
