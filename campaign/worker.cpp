@@ -167,8 +167,11 @@ Outcome run_one(const fs::path& ws, const std::string& id, const WorkerOptions& 
   remove_files(dir, {layout::progress});
   switch (out.status) {
     case sim::RunStatus::done:
-      attempt.finish("done");
+      // The summary first: it is what makes the run done. A kill between the two writes then
+      // leaves a done run whose last attempt has no outcome, never an attempt marked done
+      // without a summary (which the next `run` would compute again from the checkpoint).
       write_file_atomic(dir / layout::summary, out.summary.dump(2) + "\n");
+      attempt.finish("done");
       // The result holds the final state; the checkpoints are no longer needed.
       remove_files(dir, {layout::checkpoint, layout::checkpoint_prev});
       return Outcome::done;

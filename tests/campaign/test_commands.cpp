@@ -20,11 +20,12 @@ namespace {
 
 const std::string jamflow_bin = JAMFLOW_BINARY;
 
-// Four runs of about 1 s each on this machine (37 000 steps: the engine fails with a large
-// overlap after ~50 000 steps at these points, see the report): long enough to be killed in the middle,
-// with checkpoints every 0.1 s of wall time.
+// Four runs of about 1 s each on this machine (N = 2048, 37 000 steps; at N = 512 the engine of
+// c5ca259 took 0.2 s, and a SIGTERM after the first checkpoint found them finished. More steps
+// are no way out: the engine fails with a large overlap after ~50 000 steps at these points, see
+// the report): long enough to be killed in the middle, with checkpoints every 0.1 s of wall time.
 const char* resume_campaign = R"({"name": "resume", "description": "four short runs for the resume tests",
-  "base": {"N": 512, "e": 0.9, "tau_c": 0.001, "strain_equil": 0.3, "strain_sample": 3, "seed": 3},
+  "base": {"N": 2048, "e": 0.9, "tau_c": 0.001, "strain_equil": 0.3, "strain_sample": 3, "seed": 3},
   "sweep": {"product": [{"phi": [0.78, 0.80]}, {"e": [0.8, 0.9]}]},
   "run": {"checkpoint_interval_s": 0.1}})";
 
@@ -50,10 +51,14 @@ std::map<std::string, std::pair<ino_t, std::int64_t>> summary_stamps(const fs::p
   return out;
 }
 
+/// Attempts that computed the run to the end: those recorded done, and a last attempt without
+/// an outcome when the summary exists (killed after writing the summary, before its log entry).
 int done_attempts(const fs::path& run_dir) {
   if (!fs::exists(run_dir / "attempts.json")) return 0;
+  const auto log = read_json(run_dir / "attempts.json");
   int n = 0;
-  for (const auto& a : read_json(run_dir / "attempts.json")) n += a.value("outcome", "") == "done";
+  for (const auto& a : log) n += a.value("outcome", "") == "done";
+  if (!log.empty() && !log.back().contains("outcome") && fs::exists(run_dir / "summary.json")) ++n;
   return n;
 }
 
