@@ -100,13 +100,15 @@ struct Row {
   for (long long k = 1; k <= steps; ++k) {
     const bool sample = k % p.sample_every == 0;
     // As run() does: the second half kick left to the next step unless the velocities are read.
-    const PairSums sums =
-        velocity_verlet_step(s, law, p.dt, sample, true, sample ? StepEnd::velocities : StepEnd::kick_pending);
+    EndChecks checks;
+    checks.kinetics = sampler.needs_kinetics();
+    const PairSums sums = velocity_verlet_step(s, law, p.dt, sample, true,
+                                               sample ? StepEnd::velocities : StepEnd::kick_pending, &checks);
     sampler.new_contacts += sums.new_contacts;
     if (sums.worst_overlap > max_overlap_ratio) std::fprintf(stderr, "overlap failure at step %lld\n", k);
     if (sample) {
-      if (non_finite(s, k)) std::fprintf(stderr, "non-finite state at step %lld\n", k);
-      sampler.sample(s, sums, p.dt * p.sample_every);
+      if (checks.non_finite) std::fprintf(stderr, "non-finite state at step %lld\n", k);
+      sampler.sample(s, sums, p.dt * p.sample_every, &checks.peculiar);
       Zsum += 2.0 * static_cast<double>(sums.contacts) / s.N, ++nZ;
     }
   }

@@ -28,22 +28,33 @@ struct Failure {
   }
 };
 
-/// The first particle with a non-finite position or velocity. A vectorisable pass first: a
-/// double is NaN or ±Inf exactly when its exponent bits are all ones, and then adding one unit
-/// of the exponent's lowest bit carries into bit 63 (and/add/or on 64-bit lanes, no branch,
-/// no compare); the search for the particle runs only when that bit is set.
-inline std::optional<Failure> non_finite(const State& s, long long step) {
+/// Whether particles [begin, end) hold a non-finite position or velocity, as a carry bit (bit 63
+/// of the result). A vectorisable pass: a double is NaN or ±Inf exactly when its exponent bits
+/// are all ones, and then adding one unit of the exponent's lowest bit carries into bit 63
+/// (and/add/or on 64-bit lanes, no branch, no compare). Exact in any order, so a thread team
+/// can take it chunk by chunk (velocity_verlet_step's EndChecks).
+inline std::uint64_t non_finite_carry(const State& s, int begin, int end) {
   constexpr std::uint64_t exponent = 0x7ff0000000000000ull, unit = 0x0010000000000000ull;
   std::uint64_t carry = 0;
   for (const std::vector<double>* v : {&s.x, &s.y, &s.vx, &s.vy})
-    for (int k = 0; k < s.N; ++k) carry |= (std::bit_cast<std::uint64_t>((*v)[k]) & exponent) + unit;
-  if (!(carry >> 63)) return std::nullopt;
+    for (int k = begin; k < end; ++k) carry |= (std::bit_cast<std::uint64_t>((*v)[k]) & exponent) + unit;
+  return carry & (1ull << 63);
+}
+
+/// The first particle with a non-finite position or velocity (the search runs only when a
+/// carry says there is one).
+inline std::optional<Failure> first_non_finite(const State& s, long long step) {
   const std::pair<const char*, const std::vector<double>*> arrays[] = {
       {"x", &s.x}, {"y", &s.y}, {"vx", &s.vx}, {"vy", &s.vy}};
   for (const auto& [name, v] : arrays)
     for (int k = 0; k < s.N; ++k)
       if (!std::isfinite((*v)[k])) return Failure{step, s.id[k], name, (*v)[k]};
   return std::nullopt;
+}
+
+inline std::optional<Failure> non_finite(const State& s, long long step) {
+  if (!non_finite_carry(s, 0, s.N)) return std::nullopt;
+  return first_non_finite(s, step);
 }
 
 }  // namespace jamflow::sim

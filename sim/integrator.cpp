@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "sim/failure_check.hpp"
 #include "sim/lees_edwards_box.hpp"
 #include "sim/neighbour_list.hpp"
 
@@ -155,7 +156,8 @@ void leave_pending(State& s, double dt, int chunks) {
   s.pending_half_dt = 0.5 * dt;
 }
 
-PairSums serial_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track, StepEnd end) {
+PairSums serial_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track, StepEnd end,
+                     EndChecks* checks) {
   const int n = s.N;
   const BoxStep b = box_step(s, dt, kick_drift(s, take_pending(s, 1), dt, 0, n));
   commit(s, b);
@@ -166,17 +168,27 @@ PairSums serial_step(State& s, const SpringDashpot& law, double dt, bool virial,
   }
   if (track) s.list.begin_tracked_evaluation();
   const PairSums sums = pair_forces_chunk(s, pair_step(s, law.zeta, virial, track), 0, 1, s.fx.data(), s.fy.data());
-  if (end == StepEnd::kick_pending) leave_pending(s, dt, 1);
-  else reduce_kick(s, 0.5 * dt, 1, 0, n);
+  if (end == StepEnd::kick_pending) {
+    leave_pending(s, dt, 1);
+  } else {
+    reduce_kick(s, 0.5 * dt, 1, 0, n);
+    if (checks) {
+      checks->non_finite = non_finite_carry(s, 0, n) != 0;
+      if (checks->kinetics) add_peculiar_sums(s, 0, n, checks->peculiar);
+    }
+  }
   return sums;
 }
 
 }  // namespace
 
-PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track, StepEnd end) {
+PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track, StepEnd end,
+                              EndChecks* checks) {
   const int n = s.N, chunks = std::max(1, s.threads);
   if (s.xy.size() != 2 * static_cast<std::size_t>(n)) s.xy.resize(2 * static_cast<std::size_t>(n));
-  if (chunks == 1) return serial_step(s, law, dt, virial, track, end);
+  if (end == StepEnd::kick_pending) checks = nullptr;  // (documented: checks need the end velocities)
+  if (checks) checks->peculiar = {}, checks->non_finite = false;
+  if (chunks == 1) return serial_step(s, law, dt, virial, track, end, checks);
   // One parallel region per step; chunk c of the particles and of the list is always chunk c
   // (whatever thread runs it). Chunk 0 adds into fx, fy; chunk c > 0 too for the particles
   // only its pairs touch, and into buffer c for those shared with other chunks (a few per
@@ -192,6 +204,7 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
   reserve_thread_buffers(s, chunks);  // keeps the buffers of a pending kick (same size)
   std::vector<double> drift(chunks, 0.0);
   std::vector<PairSums> part(chunks);
+  std::vector<std::uint64_t> carry(chunks, 0);
   bool committed = false;
   BoxStep taken{};
   BuildScratch scratch;  // shared by the team when the list is rebuilt
@@ -248,10 +261,25 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
     } else {
 #pragma omp for schedule(static, 1)
       for (int c = 0; c < chunks; ++c) pairs(c);
+      if (!checks) {
 #pragma omp for schedule(static, 1) nowait
-      for (int c = 0; c < chunks; ++c) reduce_kick(s, 0.5 * dt, chunks, n * c / chunks, n * (c + 1) / chunks);
+        for (int c = 0; c < chunks; ++c) reduce_kick(s, 0.5 * dt, chunks, n * c / chunks, n * (c + 1) / chunks);
+      } else {
+        // Each chunk checked by the thread that kicked it; the peculiar sums handed from chunk
+        // to chunk in order (one accumulator: the bits of one loop, as the sampler's).
+#pragma omp for schedule(static, 1) ordered nowait
+        for (int c = 0; c < chunks; ++c) {
+          const int begin = n * c / chunks, stop = n * (c + 1) / chunks;
+          reduce_kick(s, 0.5 * dt, chunks, begin, stop);
+          carry[c] = non_finite_carry(s, begin, stop);
+#pragma omp ordered
+          if (checks->kinetics) add_peculiar_sums(s, begin, stop, checks->peculiar);
+        }
+      }
     }
   }
+  if (checks)
+    for (std::uint64_t bit : carry) checks->non_finite = checks->non_finite || bit != 0;
   if (!committed) {  // the box update every thread took, written back once all have read the old one
     commit(s, taken);
     if (track) s.list.begin_tracked_evaluation();  // the stamp was below 255: just the next one

@@ -119,8 +119,12 @@ RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* w
     // values: its second half kick goes into the next step's first pass (same bits, one pass
     // over memory fewer); checkpoints and the end of the loop complete it.
     const bool plain = !sample_now && (clock.sheared_steps + 1) % 1000 != 0;
-    const PairSums sums =
-        velocity_verlet_step(s, law, p.dt, virial, track, plain ? StepEnd::kick_pending : StepEnd::velocities);
+    // The other steps check for non-finite values (and sampling ones take the kinetic sums)
+    // inside the step, on the threads that kicked the particles.
+    EndChecks checks;
+    checks.kinetics = sample_now && sampler.needs_kinetics();
+    const PairSums sums = velocity_verlet_step(s, law, p.dt, virial, track,
+                                               plain ? StepEnd::kick_pending : StepEnd::velocities, &checks);
     ++session_steps;
     ++clock.sheared_steps;
     if (virial) ++sampler.work.virial_evaluations;
@@ -131,13 +135,11 @@ RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* w
       failure = Failure{clock.sheared_steps, s.id[sums.worst_particle], "overlap", sums.worst_overlap};
       break;
     }
-    if (sample_now || clock.sheared_steps % 1000 == 0) {
-      if ((failure = non_finite(s, clock.sheared_steps))) break;
-    }
+    if (checks.non_finite && (failure = first_non_finite(s, clock.sheared_steps))) break;
     if (sampling) {
       ++clock.sample_steps;
       if (sample_now) {
-        sampler.sample(s, sums, sample_interval);
+        sampler.sample(s, sums, sample_interval, checks.kinetics ? &checks.peculiar : nullptr);
         if (sampler.needs_kinetics() && sampler.T.pending_n == 0 && !sampler.T.values.empty() &&
             sampler.T.values.back() > max_temperature) {
           failure = Failure{clock.sheared_steps, -1, "temperature", sampler.T.values.back()};

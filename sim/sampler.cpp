@@ -41,16 +41,13 @@ long long Sampler::samples() const {
   return profile_sum.empty() ? 0 : profile_sum[0].samples();
 }
 
-void Sampler::sample(const State& s, const PairSums& sums, double interval) {
+void Sampler::sample(const State& s, const PairSums& sums, double interval, const PeculiarSums* kinetic) {
   const double V = s.L * s.L;
   if (needs_kinetics()) {
-    // Peculiar momenta p_i = m (v_i − γ̇ y_i e_x) (eq. P:ex).
-    double p2 = 0, pxy = 0;
-    for (int k = 0; k < s.N; ++k) {
-      const double px = s.vx[k] - s.gamma_dot * s.y[k];
-      p2 += px * px + s.vy[k] * s.vy[k];
-      pxy += px * s.vy[k];
-    }
+    PeculiarSums k;
+    if (kinetic) k = *kinetic;
+    else add_peculiar_sums(s, 0, s.N, k);
+    const double p2 = k.p2, pxy = k.pxy;
     ++work.kinetic_samples;
     T.add(p2 / (2.0 * s.N));
     if (flags.stress) {

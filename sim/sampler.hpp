@@ -11,6 +11,7 @@
 #include "sim/engine.hpp"
 #include "sim/measure.hpp"
 #include "sim/pair_forces.hpp"
+#include "sim/peculiar_sums.hpp"
 #include "sim/state.hpp"
 
 namespace jamflow::sim {
@@ -40,8 +41,9 @@ struct Sampler {
   long long samples() const;
 
   /// One sample at the end of a step: `sums` from that step's force evaluation, `interval`
-  /// the time since the previous sample (for the collision rate).
-  void sample(const State& s, const PairSums& sums, double interval);
+  /// the time since the previous sample (for the collision rate), `kinetic` the step's peculiar
+  /// sums if it took them (velocity_verlet_step's EndChecks; the same bits), else computed here.
+  void sample(const State& s, const PairSums& sums, double interval, const PeculiarSums* kinetic = nullptr);
   void take_snapshot(const State& s, double strain);
 
   /// The observables as {"mean", "err"} under the names of DESIGN.md §6.

@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "sim/engine.hpp"
+#include "sim/failure_check.hpp"
 #include "sim/integrator.hpp"
 #include "sim/lees_edwards_box.hpp"
 #include "sim/preparation.hpp"
@@ -66,5 +68,50 @@ TEST(KickPending, SameBitsAsStepsEndingWithVelocities) {
     complete_kick(b);
     expect_same_state(a, b, 700);
     EXPECT_GT(a.list.builds - builds0, 5) << "the test should cross rebuilds";
+  }
+}
+
+// The end-of-step checks a step takes on its team (EndChecks): the peculiar sums must be the
+// bits of the sampler's single loop over all particles at any thread count (the chunks are
+// handed on in order), and a NaN in any chunk must be seen — and found by first_non_finite.
+TEST(EndChecks, PeculiarSumsAreTheSingleLoopsBitsAndNaNIsSeenInAnyChunk) {
+  const Parameters p = parameters_from_json({{"N", 900}, {"phi", 0.82}});
+  long long prep = 0;
+  State start = prepare_state(p, derive(p), 1e-4, prep);
+  const SpringDashpot law{0.3};
+  initial_forces(start, law, false);
+  for (const int threads : {1, 2, 3, 4}) {
+    State s = start;
+    s.threads = threads;
+    for (int step = 1; step <= 40; ++step) {
+      EndChecks checks;
+      checks.kinetics = step % 2 == 0;
+      velocity_verlet_step(s, law, 0.2, true, false, StepEnd::velocities, &checks);
+      EXPECT_FALSE(checks.non_finite) << threads << ' ' << step;
+      PeculiarSums serial;
+      add_peculiar_sums(s, 0, s.N, serial);
+      if (checks.kinetics) {
+        ASSERT_EQ(checks.peculiar.p2, serial.p2) << threads << ' ' << step;  // bit for bit, not near
+        ASSERT_EQ(checks.peculiar.pxy, serial.pxy) << threads << ' ' << step;
+        EXPECT_GT(serial.p2, 0);
+      } else {
+        EXPECT_EQ(checks.peculiar.p2, 0) << "not asked for";
+      }
+    }
+    // A NaN velocity in the first, a middle and the last particle (every chunk's edge).
+    for (const int k : {0, s.N / 2, s.N - 1}) {
+      State bad = s;
+      bad.vy[k] = std::numeric_limits<double>::quiet_NaN();
+      const int planted = bad.id[k];  // (a rebuild in the step would renumber the particles)
+      EndChecks checks;
+      velocity_verlet_step(bad, law, 0.2, false, false, StepEnd::velocities, &checks);
+      EXPECT_TRUE(checks.non_finite) << threads << ' ' << k;
+      const auto failure = first_non_finite(bad, 41);
+      ASSERT_TRUE(failure.has_value());
+      EXPECT_EQ(failure->particle, planted) << "the first non-finite value is the one planted";
+      EndChecks none;
+      velocity_verlet_step(bad, law, 0.2, false, false, StepEnd::kick_pending, &none);
+      EXPECT_FALSE(none.non_finite) << "a pending step reads no end velocities, so it checks nothing";
+    }
   }
 }
