@@ -10,13 +10,22 @@
 namespace jamflow::campaign {
 namespace {
 
-// bench_engine --whole-run, 2026-12-12 17:47 UTC, load 0.44 (README "Speed"), one thread,
-// N = 2401: mono φ = 0.50 1.77e8, bi φ = 0.80 1.50e8, bi φ = 0.84 4.39e7 (contacts: Z 0.21 →
-// 2.06). The dispersity matters through φ alone here: what costs is the contacts per particle.
-constexpr std::array<std::array<double, 2>, 3> by_phi = {{{0.50, 1.77e8}, {0.80, 1.50e8}, {0.84, 4.39e7}}};
-// Rate at N relative to N = 2401 (bi φ = 0.80): 1.23e8 at 20000 (0.82), 7.83e7 at 200 000 (0.52,
-// memory-bound). Below 2401 there is no measurement: taken as 2401.
-constexpr std::array<std::array<double, 2>, 3> by_N = {{{2401, 1.0}, {20000, 1.23 / 1.50}, {200000, 0.783 / 1.50}}};
+// The engine of c5ca259 (README "Speed", table "Engine of c5ca259: list builds 2–3× cheaper"):
+// bench_engine run side by side with the engine before it on quiet cores (every other process
+// stopped), 2026-12-12 22:25–22:57 UTC, one thread, the median of the listed runs of each case.
+// These are timed sheared steps (--particle-steps 3e8–6e8) on that one machine, not whole runs:
+// the preparation before shear is outside them, as it is outside the plan's particle-steps
+// (a whole run of strain 1 + 2 at bi N = 2401 ran at 1.35e8–1.38e8, 0.8× the step rate).
+// N = 2401: mono φ = 0.50 2.31e8 (2.28e8, 2.31e8, 2.31e8, 2.34e8), bi φ = 0.80 1.69e8 (1.59e8,
+// 1.65e8, 1.67e8, three at 1.71e8–1.73e8), bi φ = 0.84 5.095e7 (5.06e7, 5.13e7); contacts per
+// particle Z 0.04 / 0.21 / 2.06. The dispersity matters through φ alone here: what costs is the
+// contacts per particle. (Until 2026-12-13 the table was the older engine's, 78fedba, 17:47 UTC:
+// 1.77e8, 1.50e8, 4.39e7, and 1.23e8, 7.83e7 at N = 20000, 200 000.)
+constexpr std::array<std::array<double, 2>, 3> by_phi = {{{0.50, 2.31e8}, {0.80, 1.69e8}, {0.84, 5.095e7}}};
+// Rate at N relative to N = 2401 (bi φ = 0.80, same measurement): 1.43e8 at 20000 (1.43e8,
+// 1.43e8, 1.53e8; 0.85), 8.765e7 at 200 000 (8.4e7, 8.62e7, 8.91e7, 1.00e8; 0.52, memory-bound).
+// Below 2401 there is no measurement: taken as 2401.
+constexpr std::array<std::array<double, 2>, 3> by_N = {{{2401, 1.0}, {20000, 1.43 / 1.69}, {200000, 0.8765 / 1.69}}};
 
 /// Piecewise-linear interpolation of log y in x (clamped), x increasing.
 template <std::size_t K>
