@@ -36,15 +36,16 @@ struct Scale {
   /// value and swings by ±4 % from seed to seed over strain 2–8 before it settles by ~10
   /// (bench/study/correlation), so `equil` would leave that in the sampled series: mono T*'s bars
   /// were 3–5.5× too small at strain 8 with it, 1.3–3.5× with this (the rest is the length, strain
-  /// 8 = 2–6 τ_int). The transient and τ_c* = 1.11e-4 scans set their own. Then the
+  /// 8 = 2–6 τ_int). The transient scan sets its own; the τ_c* = 1.11e-4 scan takes it at mono. Then the
   /// fixed sampled strains the adaptive runs are compared with (the longest gives the c of
   /// error ≈ c / √strain: the strain-4 and -8 sampling runs are too short for mono T's τ_int ≈ 2).
   double equil_mono;
   /// Sampled strain of the mono base runs of the Δt, calibration and N groups (their Δt = 0.02
-  /// and N = 20000 references alike): at strain 8 mono T*'s bars were 2.6–2.9× too small
-  /// (χ²/dof 8.6 Δt, 6.8 N); at 16 they are 1.7–1.8× small there (χ²/dof 3.4, 2.9; 2.3 for the
-  /// calibrated Δt scan), though 6 seeds of adaptive_fixed at the same strains gave 0.86. The
-  /// sampling, skin, windows and adaptive groups set their own sampled strain.
+  /// and N = 20000 references alike). Mono T*'s χ²/dof in the Δt / calibrated Δt / N scans
+  /// (12 / 8 / 13 dof) fell with it: 8.6 / 1.6 / 6.8 at strain 8, 3.4 / 2.25 / 2.9 at 16,
+  /// 1.69 / 1.00 / 1.91 at 32, 1.33 / 0.86 / 2.02 at 64 (16–44 τ_int of T): right at N = 2401
+  /// from 64 on; the N scan's excess is N = 256 and the 2 seeds of N = 8000. The strain-64 Δt =
+  /// 0.2 runs are adaptive_fixed's. The sampling, skin, windows and adaptive groups set their own.
   double sample_mono;
   std::vector<double> adaptive_fixed;
   int stiff_N;                      ///< τ_c* = 1.11e-4 Δt scan
@@ -68,7 +69,7 @@ Scale scale_named(const std::string& name) {
   if (name == "full")
     return {2401, 2.0, 8.0, 3, {{256, 8}, {1024, 4}, {2401, 3}, {8000, 2}, {20000, 1}},
             {0, 0.5, 1, 2, 4}, 4.0, 3, {0.5, 1, 2, 4, 8}, 6, {0.1, 0.2, 0.3, 0.5}, 4.0, 2,
-            20000, 1.0, 2.0, 0.01, 250.0, 6, 12.0, 16.0, {16.0, 64.0}, 512, 1.0, 2.0, 2, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"},
+            20000, 1.0, 2.0, 0.01, 250.0, 6, 12.0, 64.0, {16.0, 64.0}, 512, 1.0, 2.0, 2, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"},
             {2, 10, 18, 26, 34, 42}, 8.0, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"}};
   throw std::invalid_argument("scale must be small or full, not " + name);
 }
@@ -233,7 +234,8 @@ Plan make_plan(const std::string& scale) {
           p["N"] = sc.stiff_N;
           p["tau_c"] = tau_c_stiff;
           p["dt"] = v;
-          p["strain_equil"] = sc.stiff_equil;
+          // Mono's transient like the other groups' (T relaxes over strain ~10 at e = 0.99).
+          p["strain_equil"] = s.dispersity == "mono" ? sc.equil_mono : sc.stiff_equil;
           p["strain_sample"] = sc.stiff_sample;
           b.add(stiff, s, p);
         }
