@@ -43,7 +43,7 @@ struct Scale {
   /// Sampled strain of the mono base runs of the Δt, calibration and N groups (their Δt = 0.02
   /// and N = 20000 references alike). Mono T*'s χ²/dof in the Δt / calibrated Δt / N scans
   /// (12 / 8 / 13 dof) fell with it: 8.6 / 1.6 / 6.8 at strain 8, 3.4 / 2.25 / 2.9 at 16,
-  /// 1.69 / 1.00 / 1.91 at 32, 1.33 / 0.86 / 2.02 at 64 (16–44 τ_int of T): right at N = 2401
+  /// 1.69 / 1.00 / 1.91 at 32, 1.33 / 0.86 / 2.02 at 64 (15–46 τ_int of T): right at N = 2401
   /// from 64 on; the N scan's excess is N = 256 and the 2 seeds of N = 8000. The strain-64 Δt =
   /// 0.2 runs are adaptive_fixed's. The sampling, skin, windows and adaptive groups set their own.
   double sample_mono;
