@@ -19,6 +19,12 @@ struct Scale {
   double equil, sample;             ///< strains of the base runs (and of the Δt reference)
   int seeds;                        ///< seeds of the base, Δt and calibration runs
   std::vector<std::pair<int, int>> N_seeds;  ///< finite-size scan: (N, seeds) at Δt = 0.2
+  /// Mono seeds of the finite-size scan where they differ from N_seeds (seeds 1..n: the first
+  /// N_seeds of them are the same runs, so adding seeds only adds runs). At strain 12 + 64 mono
+  /// T*'s χ²/dof in the N scan was 2.02 on 13 dof, from N = 256 (8 seeds, 11.5 on 7 dof) and
+  /// N = 8000 (2 seeds 3.5σ apart in T*, 3.9σ in P*, 1 dof): more seeds there tell chance from
+  /// bars too small at those N (N = 256 runs cost ~0.9 CPU s, N = 8000 ~30).
+  std::map<int, int> N_seeds_mono;
   std::vector<double> equils;       ///< transient scan (sampled strain `transient_sample`)
   double transient_sample;
   int transient_seeds;
@@ -63,11 +69,11 @@ struct Scale {
 
 Scale scale_named(const std::string& name) {
   if (name == "small")
-    return {256, 0.5, 1.0, 2, {{128, 2}, {256, 2}, {512, 2}}, {0, 0.5}, 1.0, 2, {0.5, 1.0}, 3,
+    return {256, 0.5, 1.0, 2, {{128, 2}, {256, 2}, {512, 2}}, {}, {0, 0.5}, 1.0, 2, {0.5, 1.0}, 3,
             {0.2, 0.4}, 0.5, 1, 1024, 0.2, 0.5, 0.05, 4, 2, 0.5, 1.0, {1.0, 2.0}, 128, 0.2, 0.3, 1, {"bi_phi0.80_e0.9"},
             {0.5, 1.5}, 1.0, {"mono_phi0.50_e0.99"}};
   if (name == "full")
-    return {2401, 2.0, 8.0, 3, {{256, 8}, {1024, 4}, {2401, 3}, {8000, 2}, {20000, 1}},
+    return {2401, 2.0, 8.0, 3, {{256, 8}, {1024, 4}, {2401, 3}, {8000, 2}, {20000, 1}}, {{256, 16}, {8000, 6}},
             {0, 0.5, 1, 2, 4}, 4.0, 3, {0.5, 1, 2, 4, 8}, 6, {0.1, 0.2, 0.3, 0.5}, 4.0, 2,
             20000, 1.0, 2.0, 0.01, 250.0, 6, 12.0, 64.0, {16.0, 64.0}, 512, 1.0, 2.0, 2, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"},
             {2, 10, 18, 26, 34, 42}, 8.0, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"}};
@@ -176,12 +182,15 @@ Plan make_plan(const std::string& scale) {
         b.add(dt_discrete, s, p);
       }
     }
-    for (const auto& [n, seeds] : sc.N_seeds)
+    for (const auto& [n, n_seeds] : sc.N_seeds) {
+      const auto mono = sc.N_seeds_mono.find(n);
+      const int seeds = s.dispersity == "mono" && mono != sc.N_seeds_mono.end() ? mono->second : n_seeds;
       for (int seed = 1; seed <= seeds; ++seed) {
         auto p = base_params(sc, s, seed);
         p["N"] = n;
         b.add(N, s, p);
       }
+    }
     for (int seed = 1; seed <= sc.transient_seeds; ++seed)
       for (const double v : sc.equils) {
         auto p = base_params(sc, s, seed);
