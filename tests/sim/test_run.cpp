@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "sim/failure_check.hpp"
 #include "sim/hdf5_file.hpp"
@@ -191,4 +192,44 @@ TEST(Result, FinalStateStartsAContinuationRun) {
   const RunOutcome r = run(small_run({{"phi", 0.81}, {"predecessor", "abc"}}), ob);
   EXPECT_EQ(r.status, RunStatus::done);
   EXPECT_EQ(r.summary["parameters"]["predecessor"], "abc");
+}
+
+// A non-finite value inside a run (here planted in the start state of a continuation run) ends
+// it as "failed" at the first step that checks — the first sampling step —, naming the particle
+// by its original number and the array, at one thread and on a team (where the chunks check
+// themselves inside the step).
+TEST(Failure, NonFiniteStateEndsTheRunAtTheFirstCheckingStepWithTheParticle) {
+  // Dilute (φ = 0.3, Z ≈ 0.03), so that the planted particle is out of contact at the start: a
+  // contact's dashpot would hand the NaN to its partner in the first force evaluation, and the
+  // diagnostic names the first non-finite value in state order, which could then be the partner.
+  TempDir a;
+  RunOptions oa;
+  oa.files = a.files();
+  ASSERT_EQ(run(small_run({{"phi", 0.3}}), oa).status, RunStatus::done);
+  constexpr int planted = 37;
+  {
+    const hid_t f = H5Fopen(oa.files.result.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hid_t d = H5Dopen2(f, "final_state/vy", H5P_DEFAULT);
+    ASSERT_GE(d, 0);
+    std::vector<double> vy(160);
+    ASSERT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, vy.data()), 0);
+    vy[planted] = std::numeric_limits<double>::quiet_NaN();
+    ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, vy.data()), 0);
+    H5Dclose(d);
+    H5Fclose(f);
+  }
+  for (const int threads : {1, 2}) {
+    TempDir b;
+    RunOptions ob;
+    ob.files = b.files();
+    ob.files.initial_state = oa.files.result;
+    const RunOutcome r = run(small_run({{"phi", 0.3}, {"strain_equil", 0.0}, {"threads", threads}}), ob);
+    ASSERT_EQ(r.status, RunStatus::failed) << threads;
+    const nlohmann::json& f = r.summary["failure"];
+    EXPECT_EQ(f["step"], 7) << "sample_every = 7: the first step that checks";
+    EXPECT_EQ(f["particle"], planted);
+    EXPECT_EQ(f["quantity"], "y") << "the NaN velocity moved the particle in the first drift";
+    EXPECT_TRUE(fs::exists(ob.files.result)) << "a failed run still writes its result with the diagnostic";
+  }
 }
