@@ -23,7 +23,10 @@ struct Scale {
   /// N_seeds of them are the same runs, so adding seeds only adds runs). At strain 12 + 64 mono
   /// T*'s χ²/dof in the N scan was 2.02 on 13 dof, from N = 256 (8 seeds, 11.5 on 7 dof) and
   /// N = 8000 (2 seeds 3.5σ apart in T*, 3.9σ in P*, 1 dof): more seeds there tell chance from
-  /// bars too small at those N (N = 256 runs cost ~0.9 CPU s, N = 8000 ~30).
+  /// bars too small at those N (N = 256 runs cost ~0.9 CPU s, N = 8000 ~30). With 16 and 10:
+  /// T* 0.92 on 15 dof at 256, 1.77 on 9 at 8000, 1.12 on 29 pooled; at N = 8000 the 8 new seeds
+  /// alone give 0.41 (T*) and 0.47 (P*) on 7 dof, the excess is seed 1's T* (2.9σ from them) and
+  /// seed 2's P* (4.0σ), both reproduced bit for bit: rare excursions, not bars small throughout.
   std::map<int, int> N_seeds_mono;
   std::vector<double> equils;       ///< transient scan (sampled strain `transient_sample`)
   double transient_sample;
@@ -50,7 +53,7 @@ struct Scale {
   /// and N = 20000 references alike). Mono T*'s χ²/dof in the Δt / calibrated Δt / N scans
   /// (12 / 8 / 13 dof) fell with it: 8.6 / 1.6 / 6.8 at strain 8, 3.4 / 2.25 / 2.9 at 16,
   /// 1.69 / 1.00 / 1.91 at 32, 1.33 / 0.86 / 2.02 at 64 (15–46 τ_int of T): right at N = 2401
-  /// from 64 on; the N scan's excess is N = 256 and the 2 seeds of N = 8000. The strain-64 Δt =
+  /// from 64 on; the N scan's 2.02 was N = 256 and the 2 seeds of N = 8000 (see N_seeds_mono). The strain-64 Δt =
   /// 0.2 runs are adaptive_fixed's. The sampling, skin, windows and adaptive groups set their own.
   double sample_mono;
   std::vector<double> adaptive_fixed;
@@ -73,7 +76,7 @@ Scale scale_named(const std::string& name) {
             {0.2, 0.4}, 0.5, 1, 1024, 0.2, 0.5, 0.05, 4, 2, 0.5, 1.0, {1.0, 2.0}, 128, 0.2, 0.3, 1, {"bi_phi0.80_e0.9"},
             {0.5, 1.5}, 1.0, {"mono_phi0.50_e0.99"}};
   if (name == "full")
-    return {2401, 2.0, 8.0, 3, {{256, 8}, {1024, 4}, {2401, 3}, {8000, 2}, {20000, 1}}, {{256, 16}, {8000, 6}},
+    return {2401, 2.0, 8.0, 3, {{256, 8}, {1024, 4}, {2401, 3}, {8000, 2}, {20000, 1}}, {{256, 16}, {8000, 10}},
             {0, 0.5, 1, 2, 4}, 4.0, 3, {0.5, 1, 2, 4, 8}, 6, {0.1, 0.2, 0.3, 0.5}, 4.0, 2,
             20000, 1.0, 2.0, 0.01, 250.0, 6, 12.0, 64.0, {16.0, 64.0}, 512, 1.0, 2.0, 2, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"},
             {2, 10, 18, 26, 34, 42}, 8.0, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"}};
