@@ -135,7 +135,10 @@ RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* w
       failure = Failure{clock.sheared_steps, s.id[sums.worst_particle], "overlap", sums.worst_overlap};
       break;
     }
-    if (checks.non_finite && (failure = first_non_finite(s, clock.sheared_steps))) break;
+    if (checks.non_finite) {
+      failure = first_non_finite(s, clock.sheared_steps);
+      if (failure) break;
+    }
     if (sampling) {
       ++clock.sample_steps;
       if (sample_now) {
