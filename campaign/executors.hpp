@@ -44,16 +44,8 @@ std::vector<std::string> worker_arguments(const std::filesystem::path& binary, c
 /// policy (OMP_WAIT_POLICY set), and not for one-thread runs (they open no OpenMP region).
 bool workers_wait_passively(int concurrent, int max_threads, unsigned cores, bool user_chose_policy);
 
-/// What workers get unless the user set GLIBC_TUNABLES: glibc's malloc advises its large chunks
-/// (≥ 2 MB: the engine's list arrays and positions from N ≈ 60 000 on) for transparent huge pages,
-/// so the pair loop's streams cross a page every 2 MB instead of every 4 kB. Measured on one
-/// thread, N = 200 000: 1.07e8–1.25e8 particle-steps/s against 6.5e7–9.9e7, five alternating
-/// pairs (README "Speed"); same bits; no effect where the kernel's THP mode is "never".
-inline constexpr const char* huge_pages_tunable = "GLIBC_TUNABLES=glibc.malloc.hugetlb=1";
-
 /// The environment a worker starts with: `base` (NAME=VALUE entries), plus
-/// OMP_WAIT_POLICY=passive when `passive`, plus huge_pages_tunable when `base` has no
-/// GLIBC_TUNABLES.
+/// OMP_WAIT_POLICY=passive when `passive`.
 std::vector<std::string> worker_environment(const char* const* base, bool passive);
 
 /// Runs the jobs with up to options.jobs worker processes. Exit code as execute().

@@ -103,13 +103,8 @@ bool workers_wait_passively(int concurrent, int max_threads, unsigned cores, boo
 
 std::vector<std::string> worker_environment(const char* const* base, bool passive) {
   std::vector<std::string> env;
-  bool tunables = false;
-  for (const char* const* e = base; e && *e; ++e) {
-    env.emplace_back(*e);
-    tunables = tunables || env.back().starts_with("GLIBC_TUNABLES=");
-  }
+  for (const char* const* e = base; e && *e; ++e) env.emplace_back(*e);
   if (passive) env.emplace_back("OMP_WAIT_POLICY=passive");
-  if (!tunables) env.emplace_back(huge_pages_tunable);
   return env;
 }
 

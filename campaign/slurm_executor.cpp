@@ -130,9 +130,6 @@ int execute_slurm(const std::vector<Job>& all_jobs, const std::vector<Campaign>&
   script +=
       "# Each array task runs the runs of its line of tasks.txt. A requeued, preempted or resubmitted task\n"
       "# resumes every unfinished run from its last checkpoint; finished runs are skipped.\n";
-  // Huge pages for the workers' large arrays, as the local executor gives them (executors.hpp).
-  script += fmt::format("export GLIBC_TUNABLES=\"${{GLIBC_TUNABLES:-{}}}\"\n",
-                        std::string(huge_pages_tunable).substr(std::string("GLIBC_TUNABLES=").size()));
   std::vector<std::string> args = worker_arguments(binary, ws, interval, o);
   std::string cmd;
   for (const auto& a : args) cmd += shell_quote(a) + " ";

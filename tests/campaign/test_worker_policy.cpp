@@ -22,17 +22,9 @@ TEST(WorkerWaitPolicy, PassiveOnlyWhenThreadsOutnumberCores) {
 TEST(WorkerWaitPolicy, EnvironmentKeepsTheParentsAndAddsThePolicy) {
   const char* base[] = {"HOME=/root", "PATH=/usr/bin", nullptr};
   const auto plain = worker_environment(base, false);
-  EXPECT_EQ(plain, (std::vector<std::string>{"HOME=/root", "PATH=/usr/bin", huge_pages_tunable}));
+  EXPECT_EQ(plain, (std::vector<std::string>{"HOME=/root", "PATH=/usr/bin"}));
   const auto passive = worker_environment(base, true);
-  ASSERT_EQ(passive.size(), 4u);
-  EXPECT_EQ(passive[2], "OMP_WAIT_POLICY=passive");
-  EXPECT_EQ(passive[3], huge_pages_tunable);
-  EXPECT_TRUE(std::equal(base, base + 2, passive.begin()));
-}
-
-TEST(WorkerWaitPolicy, HugePagesUnlessTheUserSetGlibcTunables) {
-  const char* mine[] = {"HOME=/root", "GLIBC_TUNABLES=glibc.malloc.arena_max=2", nullptr};
-  EXPECT_EQ(worker_environment(mine, false),
-            (std::vector<std::string>{"HOME=/root", "GLIBC_TUNABLES=glibc.malloc.arena_max=2"}));
-  EXPECT_EQ(std::string(huge_pages_tunable), "GLIBC_TUNABLES=glibc.malloc.hugetlb=1");
+  ASSERT_EQ(passive.size(), 3u);
+  EXPECT_EQ(passive.back(), "OMP_WAIT_POLICY=passive");
+  EXPECT_TRUE(std::equal(plain.begin(), plain.end(), passive.begin()));
 }
