@@ -204,7 +204,7 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
   reserve_thread_buffers(s, chunks);  // keeps the buffers of a pending kick (same size)
   std::vector<double> drift(chunks, 0.0);
   std::vector<PairSums> part(chunks);
-  std::vector<std::uint64_t> carry(chunks, 0);
+  std::vector<std::uint64_t> carry(checks ? chunks : 0, 0);  // (no allocation on plain steps)
   bool committed = false;
   BoxStep taken{};
   BuildScratch scratch;  // shared by the team when the list is rebuilt
