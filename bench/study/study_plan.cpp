@@ -57,13 +57,21 @@ struct Scale {
   /// 0.2 runs are adaptive_fixed's. The sampling, skin, windows and adaptive groups set their own.
   double sample_mono;
   std::vector<double> adaptive_fixed;
-  int stiff_N;                      ///< τ_c* = 1.11e-4 Δt scan
-  double stiff_equil, stiff_sample;
-  /// Sampled strain of the τ_c* = 1.11e-4 scan's mono runs (bi keeps stiff_sample): T's τ_int at
-  /// e = 0.99 is a strain of ~1.5–4 (bench/study/correlation, N = 2401), so stiff_sample's strain
-  /// 2 was ~1 τ_int and mono T* there measured nothing (χ²/dof 30.5 on 4 dof). At 64, like
+  /// τ_c* = 1.11e-4 Δt scan. Its bi runs take the main groups' protocol, transient `equil` and
+  /// sampled `sample` (strain 2 + 8): at their former strain 1 + 2 with 2 seeds the bi φ = 0.80
+  /// bars failed χ² over seeds (P* / η* / T* χ²/dof 11.5 / 5.1 / 4.5 on 4 dof), so the Δt bias
+  /// there was a hint, not a measurement. At 2 + 8 with 4 seeds: 1.43 / 0.95 / 1.31 on 12 dof
+  /// (16 runs, 128 CPU s; the strain 1 + 2 runs stay in runs.csv out of the plan).
+  int stiff_N;
+  /// Sampled strain of the τ_c* = 1.11e-4 scan's mono runs (their transient is equil_mono): T's
+  /// τ_int at e = 0.99 is a strain of ~1.5–4 (bench/study/correlation, N = 2401), so the former
+  /// strain 2 was ~1 τ_int and mono T* there measured nothing (χ²/dof 30.5 on 4 dof). At 64, like
   /// sample_mono: T* / P* / η* χ²/dof 0.60 / 1.02 / 0.44 on 4 dof (8 runs, 285 CPU s).
   double stiff_sample_mono;
+  /// Seeds of the τ_c* = 1.11e-4 scan, mono and bi: 4, not 2, so its χ² over seeds has 12 dof
+  /// per state point, not 4, and one seed's excursion does not decide whether the bars pass
+  /// (mono seeds 3–4: 8 runs, 294 CPU s; mono T* 0.60 on 4 dof → 2.15 on 12, all from Δt = 0.2,
+  /// 22.2 on 3, where seeds 1–2 lie 3–4σ above seeds 3–4).
   int stiff_seeds;
   std::vector<std::string> stiff_states;
   /// One trajectory (seed 1) cut into consecutive windows of `window_sample`: the runs replay it
@@ -78,12 +86,12 @@ struct Scale {
 Scale scale_named(const std::string& name) {
   if (name == "small")
     return {256, 0.5, 1.0, 2, {{128, 2}, {256, 2}, {512, 2}}, {}, {0, 0.5}, 1.0, 2, {0.5, 1.0}, 3,
-            {0.2, 0.4}, 0.5, 1, 1024, 0.2, 0.5, 0.05, 4, 2, 0.5, 1.0, {1.0, 2.0}, 128, 0.2, 0.3, 0.3, 1, {"bi_phi0.80_e0.9"},
+            {0.2, 0.4}, 0.5, 1, 1024, 0.2, 0.5, 0.05, 4, 2, 0.5, 1.0, {1.0, 2.0}, 128, 0.3, 1, {"bi_phi0.80_e0.9"},
             {0.5, 1.5}, 1.0, {"mono_phi0.50_e0.99"}};
   if (name == "full")
     return {2401, 2.0, 8.0, 3, {{256, 8}, {1024, 4}, {2401, 3}, {8000, 2}, {20000, 1}}, {{256, 16}, {8000, 10}},
             {0, 0.5, 1, 2, 4}, 4.0, 3, {0.5, 1, 2, 4, 8}, 6, {0.1, 0.2, 0.3, 0.5}, 4.0, 2,
-            20000, 1.0, 2.0, 0.01, 250.0, 6, 12.0, 64.0, {16.0, 64.0}, 512, 1.0, 2.0, 64.0, 2, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"},
+            20000, 1.0, 2.0, 0.01, 250.0, 6, 12.0, 64.0, {16.0, 64.0}, 512, 64.0, 4, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"},
             {2, 10, 18, 26, 34, 42}, 8.0, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"}};
   throw std::invalid_argument("scale must be small or full, not " + name);
 }
@@ -251,10 +259,11 @@ Plan make_plan(const std::string& scale) {
           p["N"] = sc.stiff_N;
           p["tau_c"] = tau_c_stiff;
           p["dt"] = v;
-          // Mono's transient like the other groups' (T relaxes over strain ~10 at e = 0.99).
-          p["strain_equil"] = s.dispersity == "mono" ? sc.equil_mono : sc.stiff_equil;
+          // The transient of the other groups' base runs (T relaxes over strain ~10 at mono
+          // e = 0.99); bi samples like them too (see stiff_N).
+          p["strain_equil"] = equil_of(sc, s);
           // Mono's sampling long against T's τ_int at e = 0.99 (see stiff_sample_mono).
-          p["strain_sample"] = s.dispersity == "mono" ? sc.stiff_sample_mono : sc.stiff_sample;
+          p["strain_sample"] = s.dispersity == "mono" ? sc.stiff_sample_mono : sc.sample;
           b.add(stiff, s, p);
         }
     if (std::find(sc.window_states.begin(), sc.window_states.end(), s.name) != sc.window_states.end())
