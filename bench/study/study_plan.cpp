@@ -73,6 +73,17 @@ struct Scale {
   /// (mono seeds 3–4: 8 runs, 294 CPU s; mono T* 0.60 on 4 dof → 2.15 on 12, all from Δt = 0.2,
   /// 22.2 on 3, where seeds 1–2 lie 3–4σ above seeds 3–4).
   int stiff_seeds;
+  /// Seeds of the τ_c* = 1.11e-4 scan's mono runs (bi keeps stiff_seeds; seeds 1..n, so the
+  /// first stiff_seeds are the same runs): with 4, mono T* failed χ² over seeds (2.15 on 12 dof,
+  /// p = 0.011), all from Δt = 0.2 (22.2 on 3 dof, seeds 1–2 5.45 / 5.37 against seeds 3–4
+  /// 5.21 / 5.19). 8 seeds tell a chance excursion from bars too small at this τ_c* (16 runs,
+  /// 580 CPU s). With 8: T* 1.50 on 28 dof (p = 0.044), P* 1.32, η* 0.83; the other three Δt
+  /// 17.3 on 21 (p = 0.69) and seeds 5–8 at Δt = 0.2 alone 2.9 on 3 (p = 0.41, T* 5.22–5.40),
+  /// but Δt = 0.2 still 24.7 on 7, half of it seed 1 (3.6σ above the 8-seed mean with a bar,
+  /// 0.7 %, half the others'; 10.4 on 6, p = 0.11, without it): the bars are right for typical
+  /// runs, the excess is one or two runs, as at mono N = 8000 (a small bar or a slow state: these
+  /// runs do not tell which). Δt = 0.4 T* bias +14.6 ± 0.7 %.
+  int stiff_seeds_mono;
   std::vector<std::string> stiff_states;
   /// One trajectory (seed 1) cut into consecutive windows of `window_sample`: the runs replay it
   /// with growing strain_equil, so their scatter is the trajectory's own, free of seed memory.
@@ -86,12 +97,12 @@ struct Scale {
 Scale scale_named(const std::string& name) {
   if (name == "small")
     return {256, 0.5, 1.0, 2, {{128, 2}, {256, 2}, {512, 2}}, {}, {0, 0.5}, 1.0, 2, {0.5, 1.0}, 3,
-            {0.2, 0.4}, 0.5, 1, 1024, 0.2, 0.5, 0.05, 4, 2, 0.5, 1.0, {1.0, 2.0}, 128, 0.3, 1, {"bi_phi0.80_e0.9"},
+            {0.2, 0.4}, 0.5, 1, 1024, 0.2, 0.5, 0.05, 4, 2, 0.5, 1.0, {1.0, 2.0}, 128, 0.3, 1, 1, {"bi_phi0.80_e0.9"},
             {0.5, 1.5}, 1.0, {"mono_phi0.50_e0.99"}};
   if (name == "full")
     return {2401, 2.0, 8.0, 3, {{256, 8}, {1024, 4}, {2401, 3}, {8000, 2}, {20000, 1}}, {{256, 16}, {8000, 10}},
             {0, 0.5, 1, 2, 4}, 4.0, 3, {0.5, 1, 2, 4, 8}, 6, {0.1, 0.2, 0.3, 0.5}, 4.0, 2,
-            20000, 1.0, 2.0, 0.01, 250.0, 6, 12.0, 64.0, {16.0, 64.0}, 512, 64.0, 4, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"},
+            20000, 1.0, 2.0, 0.01, 250.0, 6, 12.0, 64.0, {16.0, 64.0}, 512, 64.0, 4, 8, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"},
             {2, 10, 18, 26, 34, 42}, 8.0, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"}};
   throw std::invalid_argument("scale must be small or full, not " + name);
 }
@@ -253,7 +264,7 @@ Plan make_plan(const std::string& scale) {
         b.add(threads, s, p);
       }
     if (std::find(sc.stiff_states.begin(), sc.stiff_states.end(), s.name) != sc.stiff_states.end())
-      for (int seed = 1; seed <= sc.stiff_seeds; ++seed)
+      for (int seed = 1; seed <= (s.dispersity == "mono" ? sc.stiff_seeds_mono : sc.stiff_seeds); ++seed)
         for (const double v : {0.02, 0.1, 0.2, 0.4}) {
           auto p = base_params(sc, s, seed);
           p["N"] = sc.stiff_N;
