@@ -6,7 +6,7 @@
 //     (τ = Δ (1/2 + Σ_{k=1}^{M} ρ_k), M the first lag with M Δ ≥ 5 τ),
 //   - the engine's blocking error of the mean over [skip, end] and its plateau flag.
 //
-//   correlation --state mono|bi80|bi84 --seeds 4 --strain 200 --skip 20 --window 4 [--N 2401]
+//   correlation --state mono|bi80|bi84 --seeds 4 --strain 200 --skip 20 --window 4 [--N 2401] [--tau_c 1.11e-3]
 
 #include <cmath>
 #include <cstdio>
@@ -46,7 +46,7 @@ std::pair<double, long> tau_int(const std::vector<double>& x) {
 int main(int argc, char** argv) {
   std::string state = "mono";
   int seeds = 4, N = 2401;
-  double strain = 200, skip = 20, window = 4;
+  double strain = 200, skip = 20, window = 4, tau_c = 1.11e-3;
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string k = argv[a], v = argv[a + 1];
     if (k == "--state") state = v;
@@ -55,12 +55,13 @@ int main(int argc, char** argv) {
     else if (k == "--skip") skip = std::stod(v);
     else if (k == "--window") window = std::stod(v);
     else if (k == "--N") N = std::stoi(v);
+    else if (k == "--tau_c") tau_c = std::stod(v);
     else {
-      std::cerr << "usage: correlation --state mono|bi80|bi84 --seeds 4 --strain 200 --skip 20 --window 4 [--N 2401]\n";
+      std::cerr << "usage: correlation --state mono|bi80|bi84 --seeds 4 --strain 200 --skip 20 --window 4 [--N 2401] [--tau_c 1.11e-3]\n";
       return 2;
     }
   }
-  nlohmann::json base = {{"N", N}, {"dt", 0.2}, {"strain_equil", 0}, {"strain_sample", strain}};
+  nlohmann::json base = {{"N", N}, {"dt", 0.2}, {"tau_c", tau_c}, {"strain_equil", 0}, {"strain_sample", strain}};
   if (state == "mono") base.update({{"dispersity", "mono"}, {"phi", 0.5}, {"e", 0.99}});
   else if (state == "bi80") base.update({{"dispersity", "bi"}, {"phi", 0.80}, {"e", 0.9}});
   else base.update({{"dispersity", "bi"}, {"phi", 0.84}, {"e", 0.9}});
