@@ -49,7 +49,7 @@ struct Scale {
   /// fixed sampled strains the adaptive runs are compared with (the longest gives the c of
   /// error ≈ c / √strain: the strain-4 and -8 sampling runs are too short for mono T's τ_int ≈ 2).
   double equil_mono;
-  /// Sampled strain of the mono base runs of the Δt, calibration and N groups (their Δt = 0.02
+  /// Sampled strain of the mono base runs of the Δt, calibration, N and τ_c* = 1.11e-4 groups (their Δt = 0.02
   /// and N = 20000 references alike). Mono T*'s χ²/dof in the Δt / calibrated Δt / N scans
   /// (12 / 8 / 13 dof) fell with it: 8.6 / 1.6 / 6.8 at strain 8, 3.4 / 2.25 / 2.9 at 16,
   /// 1.69 / 1.00 / 1.91 at 32, 1.33 / 0.86 / 2.02 at 64 (15–46 τ_int of T): right at N = 2401
@@ -57,32 +57,14 @@ struct Scale {
   /// 0.2 runs are adaptive_fixed's. The sampling, skin, windows and adaptive groups set their own.
   double sample_mono;
   std::vector<double> adaptive_fixed;
-  /// τ_c* = 1.11e-4 Δt scan. Its bi runs take the main groups' protocol, transient `equil` and
-  /// sampled `sample` (strain 2 + 8): at their former strain 1 + 2 with 2 seeds the bi φ = 0.80
-  /// bars failed χ² over seeds (P* / η* / T* χ²/dof 11.5 / 5.1 / 4.5 on 4 dof), so the Δt bias
-  /// there was a hint, not a measurement. At 2 + 8 with 4 seeds: 1.43 / 0.95 / 1.31 on 12 dof
-  /// (16 runs, 128 CPU s; the strain 1 + 2 runs stay in runs.csv out of the plan).
+  /// τ_c* = 1.11e-4 Δt scan: the base runs' protocol (equil_of, sample_of: bi strain 2 + 8, mono
+  /// 12 + 64) at N = stiff_N. Shorter sampling failed χ² over seeds (bi 1 + 2: P* 11.5 on 4 dof;
+  /// mono strain 2, ~1 τ_int of T: T* 30.5), so its Δt biases were hints, not measurements.
   int stiff_N;
-  /// Sampled strain of the τ_c* = 1.11e-4 scan's mono runs (their transient is equil_mono): T's
-  /// τ_int at e = 0.99 is a strain of ~1.5–4 (bench/study/correlation, N = 2401), so the former
-  /// strain 2 was ~1 τ_int and mono T* there measured nothing (χ²/dof 30.5 on 4 dof). At 64, like
-  /// sample_mono: T* / P* / η* χ²/dof 0.60 / 1.02 / 0.44 on 4 dof (8 runs, 285 CPU s).
-  double stiff_sample_mono;
-  /// Seeds of the τ_c* = 1.11e-4 scan, mono and bi: 4, not 2, so its χ² over seeds has 12 dof
-  /// per state point, not 4, and one seed's excursion does not decide whether the bars pass
-  /// (mono seeds 3–4: 8 runs, 294 CPU s; mono T* 0.60 on 4 dof → 2.15 on 12, all from Δt = 0.2,
-  /// 22.2 on 3, where seeds 1–2 lie 3–4σ above seeds 3–4).
+  /// Seeds of that scan: bi, and mono, which needs more to tell its slow mode of T (seeds that
+  /// stay ~±2 % apart for the whole strain 64 at Δt = 0.2) from bars too small; README, "Δt and
+  /// the calibration".
   int stiff_seeds;
-  /// Seeds of the τ_c* = 1.11e-4 scan's mono runs (bi keeps stiff_seeds; seeds 1..n, so the
-  /// first stiff_seeds are the same runs): with 4, mono T* failed χ² over seeds (2.15 on 12 dof,
-  /// p = 0.011), all from Δt = 0.2 (22.2 on 3 dof, seeds 1–2 5.45 / 5.37 against seeds 3–4
-  /// 5.21 / 5.19). 8 seeds tell a chance excursion from bars too small at this τ_c* (16 runs,
-  /// 580 CPU s). With 8: T* 1.50 on 28 dof (p = 0.044), P* 1.32, η* 0.83; the other three Δt
-  /// 17.3 on 21 (p = 0.69) and seeds 5–8 at Δt = 0.2 alone 2.9 on 3 (p = 0.41, T* 5.22–5.40),
-  /// but Δt = 0.2 still 24.7 on 7, half of it seed 1 (3.6σ above the 8-seed mean with a bar,
-  /// 0.7 %, half the others'; 10.4 on 6, p = 0.11, without it): the bars are right for typical
-  /// runs, the excess is one or two runs, as at mono N = 8000 (a small bar or a slow state: these
-  /// runs do not tell which). Δt = 0.4 T* bias +14.6 ± 0.7 %.
   int stiff_seeds_mono;
   std::vector<std::string> stiff_states;
   /// One trajectory (seed 1) cut into consecutive windows of `window_sample`: the runs replay it
@@ -97,12 +79,12 @@ struct Scale {
 Scale scale_named(const std::string& name) {
   if (name == "small")
     return {256, 0.5, 1.0, 2, {{128, 2}, {256, 2}, {512, 2}}, {}, {0, 0.5}, 1.0, 2, {0.5, 1.0}, 3,
-            {0.2, 0.4}, 0.5, 1, 1024, 0.2, 0.5, 0.05, 4, 2, 0.5, 1.0, {1.0, 2.0}, 128, 0.3, 1, 1, {"bi_phi0.80_e0.9"},
+            {0.2, 0.4}, 0.5, 1, 1024, 0.2, 0.5, 0.05, 4, 2, 0.5, 1.0, {1.0, 2.0}, 128, 1, 1, {"bi_phi0.80_e0.9"},
             {0.5, 1.5}, 1.0, {"mono_phi0.50_e0.99"}};
   if (name == "full")
     return {2401, 2.0, 8.0, 3, {{256, 8}, {1024, 4}, {2401, 3}, {8000, 2}, {20000, 1}}, {{256, 16}, {8000, 10}},
             {0, 0.5, 1, 2, 4}, 4.0, 3, {0.5, 1, 2, 4, 8}, 6, {0.1, 0.2, 0.3, 0.5}, 4.0, 2,
-            20000, 1.0, 2.0, 0.01, 250.0, 6, 12.0, 64.0, {16.0, 64.0}, 512, 64.0, 4, 8, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"},
+            20000, 1.0, 2.0, 0.01, 250.0, 6, 12.0, 64.0, {16.0, 64.0}, 512, 4, 8, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"},
             {2, 10, 18, 26, 34, 42}, 8.0, {"mono_phi0.50_e0.99", "bi_phi0.80_e0.9"}};
   throw std::invalid_argument("scale must be small or full, not " + name);
 }
@@ -270,11 +252,6 @@ Plan make_plan(const std::string& scale) {
           p["N"] = sc.stiff_N;
           p["tau_c"] = tau_c_stiff;
           p["dt"] = v;
-          // The transient of the other groups' base runs (T relaxes over strain ~10 at mono
-          // e = 0.99); bi samples like them too (see stiff_N).
-          p["strain_equil"] = equil_of(sc, s);
-          // Mono's sampling long against T's τ_int at e = 0.99 (see stiff_sample_mono).
-          p["strain_sample"] = s.dispersity == "mono" ? sc.stiff_sample_mono : sc.sample;
           b.add(stiff, s, p);
         }
     if (std::find(sc.window_states.begin(), sc.window_states.end(), s.name) != sc.window_states.end())
