@@ -90,11 +90,12 @@ void reserve_thread_buffers(State& s, int chunks) {
   if (s.thread_fx.size() != n) s.thread_fx.assign(n, 0.0), s.thread_fy.assign(n, 0.0);
 }
 
-PairSums compute_pair_forces(State& s, const SpringDashpot& law, bool virial, bool track) {
+PairSums compute_pair_forces(State& s, const SpringDashpot& law, bool virial, bool track, PairPass pass) {
   complete_kick(s);  // the forces are overwritten: a pending kick must have used them
   pack_positions(s);
   if (track) s.list.begin_tracked_evaluation();
-  const PairStep ps = pair_step(s, law.zeta, virial, track);
+  PairStep ps = pair_step(s, law.zeta, virial, track);
+  ps.pass = pass;
   std::fill(s.fx.begin(), s.fx.end(), 0.0);
   std::fill(s.fy.begin(), s.fy.end(), 0.0);
   const int chunks = std::max(1, s.threads);

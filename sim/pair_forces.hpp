@@ -1,5 +1,6 @@
 #pragma once
-// Contact forces over the Verlet list (one flat loop over list pairs, branch on contact), with
+// Contact forces over the Verlet list (one flat loop over list pairs, branch on contact, or two
+// passes where contacts are frequent), with
 // the contact virial of eqs. P:ex and S:calc only on sampling steps and the new-contact count
 // only when collisions are measured.
 
@@ -29,10 +30,19 @@ struct PairSums {
   }
 };
 
+/// How the pair loop walks a block of pairs (sim/pair_loop.hpp). Every way gives the same bits;
+/// automatic picks per block for speed, the others are for tests.
+enum class PairPass : std::uint8_t {
+  automatic,  ///< as the previous block's share of contacts says
+  one,        ///< distance test and contact in one pass, a branch on contact
+  two,        ///< the distance tests first (contacts' offsets kept without a branch), then the contacts
+};
+
 /// Sets s.fx, s.fy to the contact forces at the current positions and velocities.
 /// Virial: accumulate the virial and count contacts. Track: maintain list.in_contact and count
 /// contacts that began since the last call.
-PairSums compute_pair_forces(State& s, const SpringDashpot& law, bool virial, bool track);
+PairSums compute_pair_forces(State& s, const SpringDashpot& law, bool virial, bool track,
+                             PairPass pass = PairPass::automatic);
 
 // The pieces the integrator's single parallel region is made of (internal to sim/).
 
@@ -46,6 +56,7 @@ struct PairStep {
   double zeta;
   std::uint8_t stamp;  ///< this evaluation's contact stamp (NeighbourList::in_contact)
   bool virial, track;
+  PairPass pass = PairPass::automatic;
 };
 
 /// The PairStep of the state as it is (offset, wraps and stamp already advanced).

@@ -10,6 +10,7 @@
 // come first and need no image shift; the few across a boundary follow.
 
 #include <cmath>
+#include <algorithm>
 #include <cstdint>
 
 #include "sim/lees_edwards_box.hpp"
@@ -31,10 +32,16 @@ struct SplitTarget {
 
 /// Pairs [begin, end) of the list, forces added into fx, fy (or, Split, as `split` says).
 /// Shifted: the pairs see an image of j (code != own_image), displaced as ImageTable says.
+/// The pairs go in blocks, each in one of two ways (PairPass), as the previous block's share of
+/// contacts says: one pass with a branch on contact where contacts are rare, or, where they are
+/// frequent (~37 % of the pairs at φ = 0.84, against ~4 % at 0.80) and that branch is
+/// mispredicted, two — the distance test of every pair writing the block offsets of the pairs
+/// in contact without a branch, then the contacts. Both do the same operations on the same
+/// pairs in the same order: the same bits.
 template <bool Virial, bool Track, bool Shifted, bool Split>
 void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, std::uint8_t stamp, const ImageTable& images,
-                std::size_t begin, std::size_t end, double* __restrict fx, double* __restrict fy, const SplitTarget& split,
-                PairSums& sums) {
+                PairPass pass, std::size_t begin, std::size_t end, double* __restrict fx, double* __restrict fy,
+                const SplitTarget& split, PairSums& sums) {
   const char* __restrict xy = reinterpret_cast<const char*>(s.xy.data());
   const double* __restrict vx = s.vx.data();
   const double* __restrict vy = s.vy.data();
@@ -47,51 +54,85 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
   long long contacts = 0, fresh = 0;
   int worst_particle = sums.worst_particle;
   const std::uint8_t previous = static_cast<std::uint8_t>(stamp - 1);
-#pragma GCC unroll 2
-  for (std::size_t k = begin; k < end; ++k) {
-    // Byte offsets of the (x, y) pairs: the hot path keeps only these, and the contact path
-    // shifts them back (the empty asm hides that oi is li[k] << 4, or GCC keeps a copy of
-    // li[k] in a register for the rare contact: three register moves per pair).
-    std::size_t oi = static_cast<std::size_t>(li[k]) << 4, oj = static_cast<std::size_t>(lj[k]) << 4;
-    asm("" : "+r"(oi), "+r"(oj));
-    v2d d = *reinterpret_cast<const v2d*>(xy + oi) - *reinterpret_cast<const v2d*>(xy + oj);
+  // Pair k's separation (x_i − x_j, y_i − y_j) and its square, from the byte offsets of the
+  // (x, y) pairs.
+  auto separation = [&](std::size_t k, std::size_t oi, std::size_t oj, v2d& d) {
+    d = *reinterpret_cast<const v2d*>(xy + oi) - *reinterpret_cast<const v2d*>(xy + oj);
     if constexpr (Shifted) d -= v2d{images.x[code[k]], images.y[code[k]]};
     const v2d d2 = d * d;
-    const double r2 = d2[1] + d2[0];  // = d2[0] + d2[1] (IEEE addition commutes): one copy fewer
-    if (r2 < cut2[k]) [[unlikely]] {
-      const std::size_t i = oi >> 4, j = oj >> 4;
-      const double dx = d[0], dy = d[1];
-      const double sigma = 0.5 * (diameter[i] + diameter[j]);  // σ_ij, as range2 was made
-      const double dist = std::sqrt(r2);
-      const double nx = dx / dist, ny = dy / dist;
-      double dvx = vx[i] - vx[j];
-      if constexpr (Shifted) dvx -= images.vx[code[k]];  // the image above moves with +γ̇L
-      const double vn = dvx * nx + (vy[i] - vy[j]) * ny;
-      const double overlap = sigma - dist;
-      const double f = overlap - zeta * vn;  // eqs. elastic:force + dis:lin, k = 1
-      double *ti = fx, *tj = fx, *ui = fy, *uj = fy;  // (the buffers are other arrays than fx, fy)
-      if constexpr (Split) {
-        if (split.owner[i] != split.mine) ti = split.bx, ui = split.by;
-        if (split.owner[j] != split.mine) tj = split.bx, uj = split.by;
+    return d2[1] + d2[0];  // = d2[0] + d2[1] (IEEE addition commutes): one copy fewer
+  };
+  auto contact = [&](std::size_t k, std::size_t i, std::size_t j, const v2d& d, double r2) {
+    const double dx = d[0], dy = d[1];
+    const double sigma = 0.5 * (diameter[i] + diameter[j]);  // σ_ij, as range2 was made
+    const double dist = std::sqrt(r2);
+    const double nx = dx / dist, ny = dy / dist;
+    double dvx = vx[i] - vx[j];
+    if constexpr (Shifted) dvx -= images.vx[code[k]];  // the image above moves with +γ̇L
+    const double vn = dvx * nx + (vy[i] - vy[j]) * ny;
+    const double overlap = sigma - dist;
+    const double f = overlap - zeta * vn;  // eqs. elastic:force + dis:lin, k = 1
+    double *ti = fx, *tj = fx, *ui = fy, *uj = fy;  // (the buffers are other arrays than fx, fy)
+    if constexpr (Split) {
+      if (split.owner[i] != split.mine) ti = split.bx, ui = split.by;
+      if (split.owner[j] != split.mine) tj = split.bx, uj = split.by;
+    }
+    ti[i] += f * nx;
+    ui[i] += f * ny;
+    tj[j] -= f * nx;
+    uj[j] -= f * ny;
+    if (overlap > worst * sigma) {
+      worst = overlap / sigma;
+      worst_particle = static_cast<int>(i);
+    }
+    if constexpr (Virial) {
+      vir += dist * f;
+      vir_xy += dx * dy / dist * f;
+      ++contacts;
+    }
+    if constexpr (Track) {
+      fresh += touching[k] != previous;
+      touching[k] = stamp;
+    }
+  };
+  constexpr std::size_t block = 512;
+  std::uint16_t hit[block];  // pass one's block offsets of the pairs in contact
+  bool two_pass = pass == PairPass::two;
+  for (std::size_t base = begin; base < end; base += block) {
+    const std::size_t stop = std::min(end, base + block);
+    std::size_t hits = 0;
+    if (two_pass) {
+      for (std::size_t k = base; k < stop; ++k) {
+        v2d d;
+        const double r2 = separation(k, static_cast<std::size_t>(li[k]) << 4, static_cast<std::size_t>(lj[k]) << 4, d);
+        hit[hits] = static_cast<std::uint16_t>(k - base);
+        hits += r2 < cut2[k];
       }
-      ti[i] += f * nx;
-      ui[i] += f * ny;
-      tj[j] -= f * nx;
-      uj[j] -= f * ny;
-      if (overlap > worst * sigma) {
-        worst = overlap / sigma;
-        worst_particle = static_cast<int>(i);
+      for (std::size_t h = 0; h < hits; ++h) {
+        const std::size_t k = base + hit[h], i = li[k], j = lj[k];
+        v2d d;
+        const double r2 = separation(k, i << 4, j << 4, d);  // again: the same bits as pass one
+        contact(k, i, j, d, r2);
       }
-      if constexpr (Virial) {
-        vir += dist * f;
-        vir_xy += dx * dy / dist * f;
-        ++contacts;
-      }
-      if constexpr (Track) {
-        fresh += touching[k] != previous;
-        touching[k] = stamp;
+    } else {
+#pragma GCC unroll 2
+      for (std::size_t k = base; k < stop; ++k) {
+        // Byte offsets of the (x, y) pairs: the hot path keeps only these, and the contact path
+        // shifts them back (the empty asm hides that oi is li[k] << 4, or GCC keeps a copy of
+        // li[k] in a register for the rare contact: three register moves per pair).
+        std::size_t oi = static_cast<std::size_t>(li[k]) << 4, oj = static_cast<std::size_t>(lj[k]) << 4;
+        asm("" : "+r"(oi), "+r"(oj));
+        v2d d;
+        const double r2 = separation(k, oi, oj, d);
+        if (r2 < cut2[k]) [[unlikely]] {
+          contact(k, oi >> 4, oj >> 4, d, r2);
+          ++hits;
+        }
       }
     }
+    // Two passes from 1/16 of the pairs in contact: at ~4 % (bi φ = 0.80) both ways cost the
+    // same, at ~2 % (mono φ = 0.50) two passes are ~6 % slower, at 37 % 1.6× faster.
+    two_pass = pass == PairPass::two || (pass == PairPass::automatic && hits * 16 > stop - base);
   }
   sums.worst_overlap = worst;
   sums.worst_particle = worst_particle;
@@ -107,10 +148,10 @@ PairSums chunk(State& s, const PairStep& ps, int c, int chunks, double* fx, doub
   PairSums sums;
   const PairChunk k = pair_chunk(s.list, c, chunks);
   std::uint8_t* touching = s.list.in_contact.data();
-  pair_range<Virial, Track, false, Split>(s, touching, ps.zeta, ps.stamp, ps.images, k.begin, k.end, fx, fy, split,
-                                          sums);
-  pair_range<Virial, Track, true, Split>(s, touching, ps.zeta, ps.stamp, ps.images, k.image_begin, k.image_end, fx,
-                                         fy, split, sums);
+  pair_range<Virial, Track, false, Split>(s, touching, ps.zeta, ps.stamp, ps.images, ps.pass, k.begin, k.end, fx, fy,
+                                          split, sums);
+  pair_range<Virial, Track, true, Split>(s, touching, ps.zeta, ps.stamp, ps.images, ps.pass, k.image_begin,
+                                         k.image_end, fx, fy, split, sums);
   return sums;
 }
 
