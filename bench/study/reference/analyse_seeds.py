@@ -1,9 +1,13 @@
 #!/usr/bin/env python3
-"""Seed-pooled dt = 0.2 bias at one reference state point (issue 7): bi phi = 0.84, e = 0.9,
-N = 2401, tau_c* = 1.11e-4, the one that reference.json's two seeds left unresolved.
+"""Seed-pooled dt = 0.2 bias at one reference state point (issue 7).
 
-Reads one or more `jamflow table` CSVs (reference_table.csv holds seeds 1-2,
-reference_phi084_stiff_table.csv seeds 3-6), keeps the rows of that state point, and prints
+The state point is chosen with --dispersity --phi --e --N --tau_c; the defaults are bi phi = 0.84,
+e = 0.9, N = 2401, tau_c* = 1.11e-4, the point that reference.json's two seeds left unresolved
+(seeds 3-6 in reference_phi084_stiff_table.csv). reference_n20000_seeds_table.csv adds seeds 3-4
+at bi phi = 0.80, e = 0.9 and mono phi = 0.50, e = 0.99, both N = 20000, tau_c* = 1.11e-3.
+
+Reads one or more `jamflow table` CSVs (reference_table.csv holds seeds 1-2 of every reference
+point), keeps the rows of the chosen state point, and prints
 markdown: per dt and observable (P_star, eta_star, T_star)
   - each seed's value +- its reported bar,
   - the mean over seeds with its standard error from the seed spread (sd / sqrt(n)),
@@ -16,6 +20,10 @@ propagated bars; the mean wall_s per run at each dt and the ratio, per source ta
 workspace is given, how many flag each observable's error converged (`<obs>_err_converged`
 in runs/<id>/summary.json).
 Usage: python3 bench/study/reference/analyse_seeds.py TABLE.csv [TABLE.csv ...] [--workspace WS ...]
+           [--dispersity mono|bi] [--phi PHI] [--e E] [--N N] [--tau_c TAU_C]
+e.g. bi phi 0.80 at N = 20000:
+  python3 bench/study/reference/analyse_seeds.py bench/study/reference/reference_table.csv \
+      bench/study/reference/reference_n20000_seeds_table.csv --phi 0.80 --N 20000 --tau_c 1.11e-3
 Standard library only.
 """
 import argparse
@@ -27,7 +35,8 @@ import statistics
 import sys
 
 OBS = ["P_star", "eta_star", "T_star"]
-STATE = {"dispersity": "bi", "phi": 0.84, "e": 0.9, "N": 2401, "tau_c": 1.11e-4}
+# The state point analysed unless the options choose another (bi 0.84 at the stiffer tau_c*).
+DEFAULT_STATE = {"dispersity": "bi", "phi": 0.84, "e": 0.9, "N": 2401, "tau_c": 1.11e-4}
 # Keys that must agree between every row pooled here (the protocol of reference.json).
 PROTOCOL = ["skin", "restitution_calibration", "threads", "strain_equil", "strain_sample",
             "strain_max", "target_rel_error", "sample_every", "measure", "initial_temperature",
@@ -72,10 +81,17 @@ def chi2_p(chi2, dof):
     return gammq(dof / 2.0, chi2 / 2.0)
 
 
-def is_state(r):
-    return (r["dispersity"] == STATE["dispersity"] and int(r["N"]) == STATE["N"]
-            and math.isclose(float(r["phi"]), STATE["phi"]) and math.isclose(float(r["e"]), STATE["e"])
-            and math.isclose(float(r["tau_c"]), STATE["tau_c"], rel_tol=1e-6))
+def is_state(r, state):
+    """Whether table row r belongs to the state point (dispersity, phi, e, N, tau_c)."""
+    return (r["dispersity"] == state["dispersity"] and int(r["N"]) == state["N"]
+            and math.isclose(float(r["phi"]), state["phi"]) and math.isclose(float(r["e"]), state["e"])
+            and math.isclose(float(r["tau_c"]), state["tau_c"], rel_tol=1e-6))
+
+
+def describe(state):
+    """The state point as printed in the output's first line."""
+    return (f"{state['dispersity']} phi {state['phi']} e {state['e']}, N = {state['N']}, "
+            f"tau_c* = {state['tau_c']:g}")
 
 
 def main():
@@ -83,13 +99,20 @@ def main():
     ap.add_argument("tables", nargs="+", help="jamflow table CSVs")
     ap.add_argument("--workspace", action="append", default=[],
                     help="workspace(s) holding runs/<id>/summary.json, for the converged flags")
+    st = ap.add_argument_group("state point (default: %s)" % describe(DEFAULT_STATE))
+    st.add_argument("--dispersity", choices=["mono", "bi"], default=DEFAULT_STATE["dispersity"])
+    st.add_argument("--phi", type=float, default=DEFAULT_STATE["phi"], help="packing fraction")
+    st.add_argument("--e", type=float, default=DEFAULT_STATE["e"], help="restitution coefficient")
+    st.add_argument("--N", type=int, default=DEFAULT_STATE["N"], help="number of disks")
+    st.add_argument("--tau_c", type=float, default=DEFAULT_STATE["tau_c"], help="contact time tau_c*")
     args = ap.parse_args()
+    state = {k: getattr(args, k) for k in DEFAULT_STATE}
 
     runs = {}  # (dt, seed) -> row
     for path in args.tables:
         with open(path) as f:
             for r in csv.DictReader(f):
-                if not is_state(r):
+                if not is_state(r, state):
                     continue
                 key = (float(r["dt"]), int(r["seed"]))
                 if key in runs:
@@ -97,7 +120,7 @@ def main():
                 r["_source"] = os.path.basename(path)
                 runs[key] = r
     if not runs:
-        sys.exit("no rows of the state point")
+        sys.exit(f"no rows of the state point {describe(state)}")
     for k in PROTOCOL:
         vals = {r[k] for r in runs.values() if k in r}
         if len(vals) > 1:
@@ -124,8 +147,7 @@ def main():
                     return bool(json.load(f).get(obs + "_err_converged", False))
         return None
 
-    print(f"State point {STATE['dispersity']} phi {STATE['phi']} e {STATE['e']}, N = {STATE['N']}, "
-          f"tau_c* = {STATE['tau_c']:g}; strain {any_r['strain_equil']} + {any_r['strain_sample']}, "
+    print(f"State point {describe(state)}; strain {any_r['strain_equil']} + {any_r['strain_sample']}, "
           f"skin {any_r['skin']}, calibration {any_r['restitution_calibration']}, threads {any_r['threads']}; "
           f"seeds {', '.join(map(str, seeds))} (n = {n}) at dt = {ref_dt:g} (reference) and {fast_dt:g}.")
     print()
