@@ -95,11 +95,13 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
       touching[k] = stamp;
     }
   };
-  constexpr std::size_t block = 512;
+  // The first block, walked in one pass before anything is known, is short: a small system's
+  // list (~700 pairs at N = 256) is only a block or two long.
+  constexpr std::size_t block = 512, first_block = 64;
   std::uint16_t hit[block];  // pass one's block offsets of the pairs in contact
   bool two_pass = pass == PairPass::two;
-  for (std::size_t base = begin; base < end; base += block) {
-    const std::size_t stop = std::min(end, base + block);
+  for (std::size_t base = begin, stop; base < end; base = stop) {
+    stop = std::min(end, base + (base == begin ? first_block : block));
     std::size_t hits = 0;
     if (two_pass) {
       for (std::size_t k = base; k < stop; ++k) {
