@@ -17,11 +17,17 @@ namespace {
 // the preparation before shear is outside them, as it is outside the plan's particle-steps
 // (a whole run of strain 1 + 2 at bi N = 2401 ran at 1.35e8–1.38e8, 0.8× the step rate).
 // N = 2401: mono φ = 0.50 2.31e8 (2.28e8, 2.31e8, 2.31e8, 2.34e8), bi φ = 0.80 1.69e8 (1.59e8,
-// 1.65e8, 1.67e8, three at 1.71e8–1.73e8), bi φ = 0.84 5.095e7 (5.06e7, 5.13e7); contacts per
-// particle Z 0.04 / 0.21 / 2.06. The dispersity matters through φ alone here: what costs is the
-// contacts per particle. (Until 2026-12-13 the table was the older engine's, 78fedba, 17:47 UTC:
-// 1.77e8, 1.50e8, 4.39e7, and 1.23e8, 7.83e7 at N = 20000, 200 000.)
-constexpr std::array<std::array<double, 2>, 3> by_phi = {{{0.50, 2.31e8}, {0.80, 1.69e8}, {0.84, 5.095e7}}};
+// 1.65e8, 1.67e8, three at 1.71e8–1.73e8); contacts per particle Z 0.04 / 0.21. The dispersity
+// matters through φ alone here: what costs is the contacts per particle.
+// Near jamming the engine of 637b6c4 (two passes per block of pairs where contacts are
+// frequent, README "Engine of 637b6c4"), scaled to that day by ratios measured side by side on
+// 2026-12-13: bi φ = 0.84 (Z 2.06) 5.095e7 × 1.55 (the median of nine new/old ratios, 1.33–1.90)
+// = 7.9e7; bi φ = 0.82 (Z 0.52) at 0.866 of φ = 0.80's rate (1.35e8–1.36e8 against 1.55e8–1.58e8
+// alternately, 06:59 UTC) = 1.46e8 (log-linear between 0.80 and 0.84 would say 1.16e8).
+// (Until 2026-12-13 the table was the older engine's, 78fedba, 17:47 UTC: 1.77e8, 1.50e8,
+// 4.39e7, and 1.23e8, 7.83e7 at N = 20000, 200 000; then c5ca259's with 5.095e7 at φ = 0.84.)
+constexpr std::array<std::array<double, 2>, 4> by_phi = {
+    {{0.50, 2.31e8}, {0.80, 1.69e8}, {0.82, 1.46e8}, {0.84, 7.9e7}}};
 // Rate at N relative to N = 2401 (bi φ = 0.80, same measurement): 1.43e8 at 20000 (1.43e8,
 // 1.43e8, 1.53e8; 0.85), 8.765e7 at 200 000 (8.4e7, 8.62e7, 8.91e7, 1.00e8; 0.52, memory-bound).
 // Below 2401 there is no measurement: taken as 2401.
