@@ -133,7 +133,7 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
       }
     }
     // Two passes from 1/16 of the pairs in contact: at ~4 % (bi φ = 0.80) both ways cost the
-    // same, at ~2 % (mono φ = 0.50) two passes are ~6 % slower, at 37 % 1.6× faster.
+    // same, at ~2 % (mono φ = 0.50) two passes are 4–9 % slower, at 37 % ~1.55× faster.
     two_pass = pass == PairPass::two || (pass == PairPass::automatic && hits * 16 > stop - base);
   }
   sums.worst_overlap = worst;
