@@ -6,11 +6,12 @@
 // the loop is mostly a distance test and a well-predicted branch: the hot path is two index
 // loads, one 16-byte load and subtraction of interleaved (x, y) per particle, the squared
 // distance against the pair's stored σ_ij², and a branch; contact flags are stamped only
-// for pairs in contact (NeighbourList::in_contact). Pairs inside the box
-// come first and need no image shift; the few across a boundary follow.
+// for pairs in contact (NeighbourList::in_contact). Near jamming, where a third of the pairs
+// touch and that branch is mispredicted, blocks of pairs take two passes instead (pair_range).
+// Pairs inside the box come first and need no image shift; the few across a boundary follow.
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "sim/lees_edwards_box.hpp"
