@@ -3,8 +3,11 @@
 
 The state point is chosen with --dispersity --phi --e --N --tau_c; the defaults are bi phi = 0.84,
 e = 0.9, N = 2401, tau_c* = 1.11e-4, the point that reference.json's two seeds left unresolved
-(seeds 3-6 in reference_phi084_stiff_table.csv). reference_n20000_seeds_table.csv adds seeds 3-4
-at bi phi = 0.80, e = 0.9 and mono phi = 0.50, e = 0.99, both N = 20000, tau_c* = 1.11e-3.
+(seeds 3-6 in reference_phi084_stiff_table.csv). The other tables of more seeds:
+reference_n20000_seeds_table.csv (seeds 3-4, bi phi = 0.80 and mono phi = 0.50, N = 20000,
+tau_c* = 1.11e-3), reference_n20000_phi084_seeds_table.csv (seeds 3-4, bi phi = 0.84, N = 20000,
+tau_c* = 1.11e-3) and reference_stiff_seeds_table.csv (seeds 3-6, mono phi = 0.50 and bi phi =
+0.80, N = 2401, tau_c* = 1.11e-4).
 
 Reads one or more `jamflow table` CSVs (reference_table.csv holds seeds 1-2 of every reference
 point), keeps the rows of the chosen state point, and prints
