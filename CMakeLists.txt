@@ -42,18 +42,20 @@ target_include_directories(jamflow_hdf5 SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(jamflow_hdf5 INTERFACE ${HDF5_LIBRARIES})
 target_compile_definitions(jamflow_hdf5 INTERFACE ${HDF5_DEFINITIONS})
 
-# Version, git commit and build type, baked in at configure time for `jamflow --version`
-# and for the engine version recorded in every run.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE JAMFLOW_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT JAMFLOW_GIT_COMMIT)
-  set(JAMFLOW_GIT_COMMIT "unknown")
-endif()
-configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/jamflow/version.hpp @ONLY)
+# Version, git commit and build type for `jamflow --version` and for the engine record of
+# every run. The commit is taken at every build (cmake/write_version.cmake), not only at
+# configure time, so a build after a commit names that commit.
+set(JAMFLOW_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/jamflow/version.hpp)
+set(JAMFLOW_VERSION_ARGS -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${JAMFLOW_VERSION_HEADER}
+    -DPROJECT_VERSION=${PROJECT_VERSION} -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE})
+execute_process(COMMAND ${CMAKE_COMMAND} ${JAMFLOW_VERSION_ARGS} -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake)
+add_custom_target(jamflow_version_header
+  COMMAND ${CMAKE_COMMAND} ${JAMFLOW_VERSION_ARGS} -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${JAMFLOW_VERSION_HEADER}
+  VERBATIM)
 add_library(jamflow_version INTERFACE)
 target_include_directories(jamflow_version INTERFACE ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(jamflow_version jamflow_version_header)  # (propagates to every target linking it)
 
 # Data flows one way: sim -> campaign -> fits -> reports -> app.
 add_subdirectory(sim)
