@@ -23,11 +23,13 @@ namespace {
 // frequent, README "Engine of 637b6c4"), scaled to that day by ratios measured side by side on
 // 2026-12-13: bi φ = 0.84 (Z 2.06) 5.095e7 × 1.55 (the median of nine new/old ratios, 1.33–1.90)
 // = 7.9e7; bi φ = 0.82 (Z 0.52) at 0.866 of φ = 0.80's rate (1.35e8–1.36e8 against 1.55e8–1.58e8
-// alternately, 06:59 UTC) = 1.46e8 (log-linear between 0.80 and 0.84 would say 1.16e8).
+// alternately, 06:59 UTC) = 1.46e8 (log-linear between 0.80 and 0.84 would say 1.16e8); bi
+// φ = 0.86 (Z 3.63, a build every 45 steps) at 0.676 of φ = 0.84's rate (5.46e7, 5.70e7, 5.66e7
+// against 8.64e7, 8.37e7, 5.96e7 alternately, 08:38 UTC; the ratio of the medians) = 5.34e7.
 // (Until 2026-12-13 the table was the older engine's, 78fedba, 17:47 UTC: 1.77e8, 1.50e8,
 // 4.39e7, and 1.23e8, 7.83e7 at N = 20000, 200 000; then c5ca259's with 5.095e7 at φ = 0.84.)
-constexpr std::array<std::array<double, 2>, 4> by_phi = {
-    {{0.50, 2.31e8}, {0.80, 1.69e8}, {0.82, 1.46e8}, {0.84, 7.9e7}}};
+constexpr std::array<std::array<double, 2>, 5> by_phi = {
+    {{0.50, 2.31e8}, {0.80, 1.69e8}, {0.82, 1.46e8}, {0.84, 7.9e7}, {0.86, 5.34e7}}};
 // Rate at N relative to N = 2401 (bi φ = 0.80, same measurement): 1.43e8 at 20000 (1.43e8,
 // 1.43e8, 1.53e8; 0.85), 8.765e7 at 200 000 (8.4e7, 8.62e7, 8.91e7, 1.00e8; 0.52, memory-bound).
 // Below 2401 there is no measurement: taken as 2401.

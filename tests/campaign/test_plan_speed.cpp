@@ -21,6 +21,7 @@ TEST(PlanSpeed, TableAtItsPointsBetweenAndBeyond) {
   EXPECT_DOUBLE_EQ(table_speed(0.80, 2401), 1.69e8);
   EXPECT_DOUBLE_EQ(table_speed(0.82, 2401), 1.46e8);
   EXPECT_DOUBLE_EQ(table_speed(0.84, 2401), 7.9e7);
+  EXPECT_DOUBLE_EQ(table_speed(0.86, 2401), 5.34e7);
   EXPECT_NEAR(table_speed(0.83, 2401), std::sqrt(1.46e8 * 7.9e7), 1e-6 * 1e8);  // log-linear in φ
   EXPECT_NEAR(table_speed(0.65, 2401), std::sqrt(2.31e8 * 1.69e8), 1e-6 * 2e8);
   EXPECT_NEAR(table_speed(0.80, 20000), 1.43e8, 1e-6 * 1.43e8);
@@ -28,7 +29,7 @@ TEST(PlanSpeed, TableAtItsPointsBetweenAndBeyond) {
   EXPECT_NEAR(table_speed(0.84, 20000), 7.9e7 * 1.43 / 1.69, 1e-6 * 7e7);  // φ and N factorise
   EXPECT_NEAR(table_speed(0.80, std::sqrt(2401.0 * 20000)), std::sqrt(1.69e8 * 1.43e8), 1e-6 * 1.5e8);  // log-log in N
   EXPECT_DOUBLE_EQ(table_speed(0.30, 2401), 2.31e8);  // clamped at the ends
-  EXPECT_DOUBLE_EQ(table_speed(0.90, 2401), 7.9e7);
+  EXPECT_DOUBLE_EQ(table_speed(0.90, 2401), 5.34e7);
   EXPECT_DOUBLE_EQ(table_speed(0.80, 128), 1.69e8);
   EXPECT_NEAR(table_speed(0.80, 1e6), 8.765e7, 1e-6 * 8.765e7);
   EXPECT_NE(SpeedModel{}.source().find("assumed"), std::string::npos);
@@ -43,7 +44,7 @@ TEST(PlanSpeed, DoneRunsScaleTheTableAtTheNearestPhi) {
   EXPECT_NEAR(m.speed(0.80, 2401), 2 * 1.69e8, 1);
   EXPECT_NEAR(m.speed(0.81, 8000), 2 * table_speed(0.81, 8000), 1);
   EXPECT_NEAR(m.speed(0.84, 8000), 0.5 * table_speed(0.84, 8000), 1);
-  EXPECT_NEAR(m.speed(0.90, 2401), 0.5 * 7.9e7, 1);
+  EXPECT_NEAR(m.speed(0.90, 2401), 0.5 * 5.34e7, 1);
   EXPECT_NE(m.source().find("measured"), std::string::npos);
   EXPECT_NE(m.source().find("4 done run(s)"), std::string::npos);
 }
