@@ -43,12 +43,11 @@ target_link_libraries(jamflow_hdf5 INTERFACE ${HDF5_LIBRARIES})
 target_compile_definitions(jamflow_hdf5 INTERFACE ${HDF5_DEFINITIONS})
 
 # Version, git commit and build type for `jamflow --version` and for the engine record of
-# every run. The commit is taken at every build (cmake/write_version.cmake), not only at
-# configure time, so a build after a commit names that commit.
+# every run. The header is written at every build (cmake/write_version.cmake), before anything
+# that links jamflow_version compiles, so a build after a commit names that commit.
 set(JAMFLOW_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/jamflow/version.hpp)
 set(JAMFLOW_VERSION_ARGS -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${JAMFLOW_VERSION_HEADER}
     -DPROJECT_VERSION=${PROJECT_VERSION} -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE})
-execute_process(COMMAND ${CMAKE_COMMAND} ${JAMFLOW_VERSION_ARGS} -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake)
 add_custom_target(jamflow_version_header
   COMMAND ${CMAKE_COMMAND} ${JAMFLOW_VERSION_ARGS} -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake
   BYPRODUCTS ${JAMFLOW_VERSION_HEADER}

@@ -7,15 +7,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <vector>
 
 #include "golden_forces.hpp"
 #include "random_state.hpp"
+#include "same_bits.hpp"
 #include "sim/neighbour_list.hpp"
 #include "sim/pair_forces.hpp"
 
 using namespace jamflow::sim;
+using jamflow::sim::testing::same_bits;
 
 namespace {
 
@@ -73,17 +74,13 @@ Evaluation random_disks(double phi, int threads, PairPass pass) {
   return e;
 }
 
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
-
 void expect_same_bits(const Evaluation& a, const Evaluation& b) {
   EXPECT_EQ(a.sums.contacts, b.sums.contacts);
   EXPECT_EQ(a.sums.new_contacts, b.sums.new_contacts);
   EXPECT_EQ(a.sums.worst_particle, b.sums.worst_particle);
-  EXPECT_EQ(std::memcmp(&a.sums.virial_trace, &b.sums.virial_trace, sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(&a.sums.virial_xy, &b.sums.virial_xy, sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(&a.sums.worst_overlap, &b.sums.worst_overlap, sizeof(double)), 0);
+  EXPECT_TRUE(same_bits(a.sums.virial_trace, b.sums.virial_trace));
+  EXPECT_TRUE(same_bits(a.sums.virial_xy, b.sums.virial_xy));
+  EXPECT_TRUE(same_bits(a.sums.worst_overlap, b.sums.worst_overlap));
   EXPECT_TRUE(same_bits(a.fx, b.fx));
   EXPECT_TRUE(same_bits(a.fy, b.fy));
 }

@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -14,14 +13,12 @@
 #include "sim/integrator.hpp"
 #include "sim/lees_edwards_box.hpp"
 #include "sim/preparation.hpp"
+#include "same_bits.hpp"
 
 using namespace jamflow::sim;
+using jamflow::sim::testing::same_bits;
 
 namespace {
-
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
 
 void expect_same_state(const State& a, const State& b, int step) {
   EXPECT_TRUE(same_bits(a.x, b.x)) << step;
