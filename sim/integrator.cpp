@@ -49,14 +49,11 @@ void add_chunk_forces(State& s, int chunks, int begin, int end) {
 /// Half kick and drift of particles [begin, end), after the last step's pending half kick
 /// with h_prev when h_prev != 0 (two adds, as two separate kicks do: the same bits). Returns
 /// the largest squared non-affine displacement since the build. Also zeroes the forces just
-/// used (the pair loop adds into them: no separate memset pass) and writes the interleaved
-/// positions the pair loop reads. Vectorised: __restrict plus an explicit simd max reduction;
+/// used (the pair loop adds into them: no separate memset pass). Vectorised: __restrict plus an explicit simd max reduction;
 /// an AVX clone where the CPU has it (no FMA: the same IEEE operations, so the same bits on
 /// every machine).
 JAMFLOW_KICK_CLONES double kick_drift(State& s, double h_prev, double dt, int begin, int end) {
   const double h = 0.5 * dt, g = s.gamma_dot;
-  double* __restrict x = s.x.data();
-  double* __restrict y = s.y.data();
   double* __restrict vx = s.vx.data();
   double* __restrict vy = s.vy.data();
   double* __restrict fx = s.fx.data();
@@ -75,12 +72,10 @@ JAMFLOW_KICK_CLONES double kick_drift(State& s, double h_prev, double dt, int be
       vy[k] += h * fy[k];
       fx[k] = 0;
       fy[k] = 0;
-      ux[k] += (vx[k] - g * y[k]) * dt;
+      ux[k] += (vx[k] - g * xy[2 * k + 1]) * dt;
       uy[k] += vy[k] * dt;
-      x[k] += vx[k] * dt;
-      y[k] += vy[k] * dt;
-      xy[2 * k] = x[k];
-      xy[2 * k + 1] = y[k];
+      xy[2 * k] += vx[k] * dt;
+      xy[2 * k + 1] += vy[k] * dt;
       drift2 = std::max(drift2, ux[k] * ux[k] + uy[k] * uy[k]);
     }
     return drift2;
@@ -92,12 +87,10 @@ JAMFLOW_KICK_CLONES double kick_drift(State& s, double h_prev, double dt, int be
     fx[k] = 0;
     fy[k] = 0;
     // Non-affine displacement: the peculiar velocity v − γ̇ y e_x integrated since the build.
-    ux[k] += (vx[k] - g * y[k]) * dt;
+    ux[k] += (vx[k] - g * xy[2 * k + 1]) * dt;
     uy[k] += vy[k] * dt;
-    x[k] += vx[k] * dt;
-    y[k] += vy[k] * dt;
-    xy[2 * k] = x[k];
-    xy[2 * k + 1] = y[k];
+    xy[2 * k] += vx[k] * dt;
+    xy[2 * k + 1] += vy[k] * dt;
     drift2 = std::max(drift2, ux[k] * ux[k] + uy[k] * uy[k]);
   }
   return drift2;
@@ -164,7 +157,6 @@ PairSums serial_step(State& s, const SpringDashpot& law, double dt, bool virial,
   if (b.rebuild) {
     BuildScratch scratch;
     build_neighbour_list_in_team(s, scratch);
-    pack_positions(s);
   }
   if (track) s.list.begin_tracked_evaluation();
   const PairSums sums = pair_forces_chunk(s, pair_step(s, law.zeta, virial, track), 0, 1, s.fx.data(), s.fy.data());
@@ -185,7 +177,6 @@ PairSums serial_step(State& s, const SpringDashpot& law, double dt, bool virial,
 PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track, StepEnd end,
                               EndChecks* checks) {
   const int n = s.N, chunks = std::max(1, s.threads);
-  if (s.xy.size() != 2 * static_cast<std::size_t>(n)) s.xy.resize(2 * static_cast<std::size_t>(n));
   if (end == StepEnd::kick_pending) checks = nullptr;  // (documented: checks need the end velocities)
   if (checks) checks->peculiar = {}, checks->non_finite = false;
   if (chunks == 1) return serial_step(s, law, dt, virial, track, end, checks);
@@ -236,7 +227,6 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
         build_neighbour_list_in_team(s, scratch);
 #pragma omp single
         {
-          pack_positions(s);
           if (split) assign_force_owners(s, chunks);
           if (track) s.list.begin_tracked_evaluation();
         }

@@ -77,7 +77,7 @@ struct BoxedParticle {
   double x, y, vx;
 };
 inline BoxedParticle boxed(const State& s, int k) {
-  BoxedParticle b{s.x[k], s.y[k], s.vx[k]};
+  BoxedParticle b{s.x(k), s.y(k), s.vx[k]};
   const double sy = std::floor((b.y + 0.5 * s.L) / s.L);
   b.y -= sy * s.L;
   b.x -= sy * s.offset;
@@ -89,17 +89,17 @@ inline BoxedParticle boxed(const State& s, int k) {
 /// Brings particle k back into the box (its excursion is less than one box).
 inline void wrap_into_box(State& s, int k) {
   const double hL = 0.5 * s.L;
-  if (s.y[k] >= hL) {
-    s.y[k] -= s.L;
-    s.x[k] -= s.offset;
+  if (s.y(k) >= hL) {
+    s.y(k) -= s.L;
+    s.x(k) -= s.offset;
     s.vx[k] -= s.gamma_dot * s.L;
-  } else if (s.y[k] < -hL) {
-    s.y[k] += s.L;
-    s.x[k] += s.offset;
+  } else if (s.y(k) < -hL) {
+    s.y(k) += s.L;
+    s.x(k) += s.offset;
     s.vx[k] += s.gamma_dot * s.L;
   }
-  s.x[k] -= s.L * std::floor(s.x[k] / s.L);
-  if (s.x[k] >= s.L) s.x[k] -= s.L;
+  s.x(k) -= s.L * std::floor(s.x(k) / s.L);
+  if (s.x(k) >= s.L) s.x(k) -= s.L;
 }
 
 }  // namespace jamflow::sim

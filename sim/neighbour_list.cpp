@@ -64,7 +64,7 @@ void box_and_cell(State& s, BuildScratch& b, int k0, int k1) {
   const CellGrid grid{b.nx, b.nx, b.w};
   for (int k = k0; k < k1; ++k) {
     wrap_into_box(s, k);
-    if (b.use_cells) b.cell[k] = grid.cell_of(s.x[k], s.y[k], s.L);
+    if (b.use_cells) b.cell[k] = grid.cell_of(s.x(k), s.y(k), s.L);
   }
 }
 
@@ -82,9 +82,10 @@ void sort_by_cell(const State& s, BuildScratch& b) {
 /// Phase 4 (positions [k0, k1) of the new order, any thread): the arrays gathered into the
 /// new order (swapped in by swap_sorted).
 void gather_sorted(const State& s, BuildScratch& b, int k0, int k1) {
-  const std::vector<double>* from[] = {&s.x, &s.y, &s.vx, &s.vy, &s.fx, &s.fy, &s.diameter};
-  for (int a = 0; a < 7; ++a)
+  const std::vector<double>* from[] = {&s.vx, &s.vy, &s.fx, &s.fy, &s.diameter};
+  for (int a = 0; a < 5; ++a)
     for (int k = k0; k < k1; ++k) b.sorted[a][k] = (*from[a])[b.order[k]];
+  for (int k = k0; k < k1; ++k) b.sorted_xy[2 * k] = s.x(b.order[k]), b.sorted_xy[2 * k + 1] = s.y(b.order[k]);
   for (int k = k0; k < k1; ++k) b.sorted_id[k] = s.id[b.order[k]], b.sorted_cell[k] = b.cell[b.order[k]];
 }
 
@@ -115,8 +116,9 @@ bool was_touching(const BuildScratch& b, std::int32_t p, std::int32_t q) {
 }
 
 void swap_sorted(State& s, BuildScratch& b) {
-  std::vector<double>* to[] = {&s.x, &s.y, &s.vx, &s.vy, &s.fx, &s.fy, &s.diameter};
-  for (int a = 0; a < 7; ++a) to[a]->swap(b.sorted[a]);
+  std::vector<double>* to[] = {&s.vx, &s.vy, &s.fx, &s.fy, &s.diameter};
+  for (int a = 0; a < 5; ++a) to[a]->swap(b.sorted[a]);
+  s.xy.swap(b.sorted_xy);
   s.id.swap(b.sorted_id);
   b.cell.swap(b.sorted_cell);
 }
@@ -144,9 +146,9 @@ void scan_pairs(const State& s, const BuildScratch& b, int a0, int a1, BuildScra
   // b seen through the image s_y boxes up and s_x boxes right: the pair vector in the order of
   // operations of nearest_image (so the same bits), and its image code.
   auto in_range = [&](int p, int q, double sy, double sx) {
-    double dy = s.y[p] - s.y[q];
+    double dy = s.y(p) - s.y(q);
     dy -= sy * L;
-    double dx = s.x[p] - s.x[q] - sy * s.offset;
+    double dx = s.x(p) - s.x(q) - sy * s.offset;
     dx -= L * sx;
     const double cut = 0.5 * (s.diameter[p] + s.diameter[q]) + skin;
     return dx * dx + dy * dy < cut * cut;
@@ -157,7 +159,7 @@ void scan_pairs(const State& s, const BuildScratch& b, int a0, int a1, BuildScra
   if (!b.use_cells) {
     for (int p = a0; p < a1; ++p)
       for (int q = p + 1; q < s.N; ++q) {
-        const PairVector r = nearest_image(s.x[p], s.y[p], s.x[q], s.y[q], L, inv_L, s.offset);
+        const PairVector r = nearest_image(s.x(p), s.y(p), s.x(q), s.y(q), L, inv_L, s.offset);
         if (!in_range(p, q, r.shift, r.shift_x)) continue;
         const std::uint8_t code = code_of(r.shift, r.shift_x);
         if (code == own_image) {
@@ -200,7 +202,7 @@ void scan_pairs(const State& s, const BuildScratch& b, int a0, int a1, BuildScra
       // unwrapped grid is column col of image sx. The cells of a row up to where the columns
       // wrap hold consecutive particles (sorted by cell), so each image is one run of
       // candidates, in the order a cell-by-cell visit takes them.
-      const double xc = s.x[p] - shift * s.offset;
+      const double xc = s.x(p) - shift * s.offset;
       const int c0 = static_cast<int>(std::floor((xc - b.range) / b.w));
       const int c1 = static_cast<int>(std::floor((xc + b.range) / b.w));
       int col = ((c0 % nx) + nx) % nx;
@@ -278,6 +280,7 @@ void build_neighbour_list_in_team(State& s, BuildScratch& b) {
     {
       sort_by_cell(s, b);
       for (auto& v : b.sorted) v.resize(s.N);
+      b.sorted_xy.resize(2 * static_cast<std::size_t>(s.N));
       b.sorted_id.resize(s.N), b.sorted_cell.resize(s.N);
     }
 #pragma omp for schedule(static, 1)
@@ -311,8 +314,8 @@ std::vector<std::pair<int, int>> brute_force_pairs(const State& s, double extra)
       bool found = false;
       for (int sy = -1; sy <= 1 && !found; ++sy)
         for (int sx = -2; sx <= 2 && !found; ++sx) {
-          const double dx = s.x[a] - (s.x[b] + sy * s.offset + sx * s.L);
-          const double dy = s.y[a] - (s.y[b] + sy * s.L);
+          const double dx = s.x(a) - (s.x(b) + sy * s.offset + sx * s.L);
+          const double dy = s.y(a) - (s.y(b) + sy * s.L);
           found = dx * dx + dy * dy < cut * cut;
         }
       if (found) out.emplace_back(a, b);

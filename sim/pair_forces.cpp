@@ -20,11 +20,6 @@ PairSums chunk_of_list(State& s, const PairStep& ps, int c, int chunks, double* 
 }
 #endif
 
-void pack_positions(State& s) {
-  s.xy.resize(2 * static_cast<std::size_t>(s.N));
-  for (int k = 0; k < s.N; ++k) s.xy[2 * k] = s.x[k], s.xy[2 * k + 1] = s.y[k];
-}
-
 PairStep pair_step(const State& s, double offset, long long wraps, std::uint8_t stamp, double zeta, bool virial,
                    bool track) {
   return {ImageTable(s.L, offset + static_cast<double>(wraps) * s.L, s.gamma_dot), zeta, stamp, virial, track};
@@ -92,7 +87,6 @@ void reserve_thread_buffers(State& s, int chunks) {
 
 PairSums compute_pair_forces(State& s, const SpringDashpot& law, bool virial, bool track, PairPass pass) {
   complete_kick(s);  // the forces are overwritten: a pending kick must have used them
-  pack_positions(s);
   if (track) s.list.begin_tracked_evaluation();
   PairStep ps = pair_step(s, law.zeta, virial, track);
   ps.pass = pass;

@@ -46,9 +46,6 @@ PairSums compute_pair_forces(State& s, const SpringDashpot& law, bool virial, bo
 
 // The pieces the integrator's single parallel region is made of (internal to sim/).
 
-/// Copies x, y into the interleaved s.xy the pair loop reads (one 16-byte load per particle).
-void pack_positions(State& s);
-
 /// What the chunks of one force evaluation share. Passed in rather than read from the state
 /// so that the threads of a step can take it before the step's box update is written back.
 struct PairStep {
@@ -67,7 +64,7 @@ PairStep pair_step(const State& s, double offset, long long wraps, std::uint8_t 
                    bool track);
 
 /// Adds the forces of chunk c of `chunks` of the list (each segment cut into equal parts) into
-/// fx, fy, which the caller has zeroed. Reads s.xy (current), s.vx, s.vy. With buffers bx, by
+/// fx, fy, which the caller has zeroed. Reads s.xy, s.vx, s.vy. With buffers bx, by
 /// (split): only the particles that no other chunk touches go to fx, fy (s.fx, s.fy), the
 /// shared ones (list.shared) to bx, by. Either way chunk c's sum for each particle is formed
 /// alone from zero, so adding the chunks in order gives the same bits.

@@ -17,7 +17,7 @@ struct PeculiarSums {
 inline void add_peculiar_sums(const State& s, int begin, int end, PeculiarSums& acc) {
   double p2 = acc.p2, pxy = acc.pxy;
   for (int k = begin; k < end; ++k) {
-    const double px = s.vx[k] - s.gamma_dot * s.y[k];
+    const double px = s.vx[k] - s.gamma_dot * s.y(k);
     p2 += px * px + s.vy[k] * s.vy[k];
     pxy += px * s.vy[k];
   }

@@ -24,7 +24,7 @@ double elastic_energy(const State& s) {
   double e = 0;
   for (std::size_t k = 0; k < s.list.i.size(); ++k) {
     const int i = s.list.i[k], j = s.list.j[k];
-    const PairVector r = nearest_image(s.x[i], s.y[i], s.x[j], s.y[j], s.L, 1 / s.L, s.offset);
+    const PairVector r = nearest_image(s.x(i), s.y(i), s.x(j), s.y(j), s.L, 1 / s.L, s.offset);
     const double sigma = 0.5 * (s.diameter[i] + s.diameter[j]);
     const double d = sigma - std::sqrt(r.dx * r.dx + r.dy * r.dy);
     if (d > 0) e += 0.5 * d * d;
@@ -48,8 +48,8 @@ long long remove_overlaps(State& s) {
       double dx = alpha * s.fx[k], dy = alpha * s.fy[k];
       const double m = std::sqrt(dx * dx + dy * dy);
       if (m > cap) dx *= cap / m, dy *= cap / m;
-      s.x[k] += dx;
-      s.y[k] += dy;
+      s.x(k) += dx;
+      s.y(k) += dy;
       s.ux[k] += dx;
       s.uy[k] += dy;
       drift2 = std::max(drift2, s.ux[k] * s.ux[k] + s.uy[k] * s.uy[k]);
@@ -104,7 +104,7 @@ double auto_initial_temperature(const Parameters& p, const Derived& d) {
 }
 
 void impose_shear_profile(State& s, double gamma_dot) {
-  for (int k = 0; k < s.N; ++k) s.vx[k] += gamma_dot * s.y[k];
+  for (int k = 0; k < s.N; ++k) s.vx[k] += gamma_dot * s.y(k);
   s.gamma_dot = gamma_dot;
 }
 
@@ -118,8 +118,8 @@ State prepare_state(const Parameters& p, const Derived& d, double T0, long long&
   const double small = p.dispersity == "bi" ? p.size_ratio : 1.0;
   for (int k = 0; k < p.N; ++k) {
     s.diameter[k] = k < d.N_small ? small : 1.0;
-    s.x[k] = gsl_rng_uniform(rng.get()) * d.L;
-    s.y[k] = (gsl_rng_uniform(rng.get()) - 0.5) * d.L;
+    s.x(k) = gsl_rng_uniform(rng.get()) * d.L;
+    s.y(k) = (gsl_rng_uniform(rng.get()) - 0.5) * d.L;
   }
   build_neighbour_list(s);
   steps = remove_overlaps(s);
@@ -154,8 +154,8 @@ State continue_from(const Parameters& p, const Derived& d, const std::string& re
   for (int k = 0; k < p.N; ++k) {
     s.diameter[k] = f.diameter[k];
     const double peculiar = f.vx[k] - f.gamma_dot * f.y[k];
-    s.x[k] = f.x[k] * scale;
-    s.y[k] = f.y[k] * scale;
+    s.x(k) = f.x[k] * scale;
+    s.y(k) = f.y[k] * scale;
     s.vx[k] = peculiar;
     s.vy[k] = f.vy[k];
   }

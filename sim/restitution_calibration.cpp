@@ -22,16 +22,15 @@ BinaryCollision head_on_collision(double zeta, double dt, double phase) {
   s.L = 20;
   s.list.skin = 0.5;
   s.diameter = {1.0, 1.0};
-  s.x = {5.0, 5.0 + 1.0 + speed * t0};
-  s.y = {0.0, 0.0};
+  s.set_positions({5.0, 5.0 + 1.0 + speed * t0}, {0.0, 0.0});
   s.vx = {0.5 * speed, -0.5 * speed};
   const SpringDashpot law{zeta};
   initial_forces(s, law, false);
-  double prev_r = s.x[1] - s.x[0], t = 0, start = -1, end = -1;
+  double prev_r = s.x(1) - s.x(0), t = 0, start = -1, end = -1;
   for (int step = 0; step < 1000000; ++step) {
     velocity_verlet_step(s, law, dt, false, false);
     t += dt;
-    const double r = s.x[1] - s.x[0];
+    const double r = s.x(1) - s.x(0);
     if (start < 0 && r < 1.0) start = t - dt + dt * (prev_r - 1.0) / (prev_r - r);
     if (start >= 0 && end < 0 && r >= 1.0) end = t - dt + dt * (1.0 - prev_r) / (r - prev_r);
     prev_r = r;

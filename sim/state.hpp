@@ -67,11 +67,12 @@ struct State {
   double L = 0;
   double offset = 0;     ///< Lees–Edwards offset δ ∈ [0, L) of the image above (DESIGN.md §1)
   double gamma_dot = 0;  ///< shear rate now applied (0 while preparing)
-  std::vector<double> x, y, vx, vy, fx, fy, diameter;
-  std::vector<double> ux, uy;  ///< non-affine displacement since the last list build
-  /// x, y interleaved, for the pair loop (one 16-byte load per particle, one cache line);
-  /// rewritten by every step's drift and after every list build, so never stale in a step.
+  /// The positions, x and y interleaved (xy[2k], xy[2k + 1]): the pair loop loads a particle's
+  /// in one 16-byte load from one cache line, and the drift streams one array, not two plus a
+  /// packed copy (at N = 200 000, where every step streams from memory, that is what costs).
   std::vector<double> xy;
+  std::vector<double> vx, vy, fx, fy, diameter;
+  std::vector<double> ux, uy;  ///< non-affine displacement since the last list build
   std::vector<std::int32_t> id;  ///< original particle number (arrays are re-sorted by cell)
   NeighbourList list;
   int threads = 1;  ///< OpenMP threads for the pair and integration loops (a parameter, not state)
@@ -87,9 +88,25 @@ struct State {
   int pending_chunks = 1;
   double pending_half_dt = 0;
 
+  double& x(std::size_t k) { return xy[2 * k]; }
+  double& y(std::size_t k) { return xy[2 * k + 1]; }
+  double x(std::size_t k) const { return xy[2 * k]; }
+  double y(std::size_t k) const { return xy[2 * k + 1]; }
+  /// One coordinate of every particle as its own array (files, tests): 0 for x, 1 for y.
+  std::vector<double> coordinate(int axis) const {
+    std::vector<double> c(static_cast<std::size_t>(N));
+    for (std::size_t k = 0; k < c.size(); ++k) c[k] = xy[2 * k + static_cast<std::size_t>(axis)];
+    return c;
+  }
+  /// Sets the positions from two arrays of length N (N must already be set).
+  void set_positions(const std::vector<double>& xs, const std::vector<double>& ys) {
+    xy.resize(2 * xs.size());
+    for (std::size_t k = 0; k < xs.size(); ++k) xy[2 * k] = xs[k], xy[2 * k + 1] = ys[k];
+  }
+
   void resize(int n) {
     N = n;
-    for (auto* v : {&x, &y, &vx, &vy, &fx, &fy, &diameter, &ux, &uy}) v->assign(n, 0.0);
+    for (auto* v : {&vx, &vy, &fx, &fy, &diameter, &ux, &uy}) v->assign(n, 0.0);
     xy.assign(2 * static_cast<std::size_t>(n), 0.0);
     id.resize(n);
     for (int k = 0; k < n; ++k) id[k] = k;

@@ -21,8 +21,8 @@ inline State random_state(int N, double phi, unsigned long seed, double skin = 0
   s.list.skin = skin;
   for (int k = 0; k < N; ++k) {
     s.diameter[k] = k < small ? 0.5 : 1.0;
-    s.x[k] = gsl_rng_uniform(rng) * s.L;
-    s.y[k] = (gsl_rng_uniform(rng) - 0.5) * s.L;
+    s.x(k) = gsl_rng_uniform(rng) * s.L;
+    s.y(k) = (gsl_rng_uniform(rng) - 0.5) * s.L;
     s.vx[k] = 1e-2 * (gsl_rng_uniform(rng) - 0.5);
     s.vy[k] = 1e-2 * (gsl_rng_uniform(rng) - 0.5);
   }

@@ -67,8 +67,7 @@ TEST(BinaryCollision, PeculiarMomentumIsConservedToRoundOff) {
   s.offset = 3.3;
   s.list.skin = 0.3;
   s.diameter = {1.0, 0.5};
-  s.x = {2.0, 2.0 - 3.3 + 0.1};  // j sits near the bottom; its image above is near i
-  s.y = {4.6, -4.7};
+  s.set_positions({2.0, 2.0 - 3.3 + 0.1}, {4.6, -4.7});  // j sits near the bottom; its image above is near i
   s.vx = {0.01, -0.02};
   s.vy = {0.05, -0.04};
   const SpringDashpot law{damping_from_restitution(0.5)};
@@ -77,15 +76,15 @@ TEST(BinaryCollision, PeculiarMomentumIsConservedToRoundOff) {
   bool touched = false;
   for (int k = 0; k < 400; ++k) {
     double y_before[2];
-    for (int i = 0; i < 2; ++i) y_before[s.id[i]] = s.y[i];
+    for (int i = 0; i < 2; ++i) y_before[s.id[i]] = s.y(i);
     const PairSums sums = velocity_verlet_step(s, law, 0.02, true, false);
     touched |= sums.contacts > 0;
     // A crossing changes v_x by ∓γ̇L: account for it to compare the pair force's effect alone.
     // (Rebuilds re-sort the particles, so follow them by id.)
     for (int i = 0; i < 2; ++i) {
       const double before = y_before[s.id[i]];
-      if (before - s.y[i] > 0.5 * s.L) px0 -= s.gamma_dot * s.L;
-      if (s.y[i] - before > 0.5 * s.L) px0 += s.gamma_dot * s.L;
+      if (before - s.y(i) > 0.5 * s.L) px0 -= s.gamma_dot * s.L;
+      if (s.y(i) - before > 0.5 * s.L) px0 += s.gamma_dot * s.L;
     }
   }
   EXPECT_TRUE(touched);

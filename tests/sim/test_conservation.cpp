@@ -20,7 +20,7 @@ double total_energy(const State& s) {
   double e = 0;
   for (int k = 0; k < s.N; ++k) e += 0.5 * (s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k]);
   for (const auto& [a, b] : brute_force_pairs(s, 0.0)) {
-    const PairVector r = nearest_image(s.x[a], s.y[a], s.x[b], s.y[b], s.L, 1 / s.L, s.offset);
+    const PairVector r = nearest_image(s.x(a), s.y(a), s.x(b), s.y(b), s.L, 1 / s.L, s.offset);
     const double d = 0.5 * (s.diameter[a] + s.diameter[b]) - std::sqrt(r.dx * r.dx + r.dy * r.dy);
     e += 0.5 * d * d;
   }
@@ -60,22 +60,22 @@ TEST(Conservation, PeculiarMomentumUnderShearAndDissipation) {
   double mx = 0, my = 0;
   for (int k = 0; k < s.N; ++k) mx += s.vx[k] / s.N, my += s.vy[k] / s.N;
   s.gamma_dot = 2e-3;
-  for (int k = 0; k < s.N; ++k) s.vx[k] += -mx + s.gamma_dot * s.y[k], s.vy[k] -= my;
+  for (int k = 0; k < s.N; ++k) s.vx[k] += -mx + s.gamma_dot * s.y(k), s.vy[k] -= my;
   const SpringDashpot law{0.3};
   initial_forces(s, law, false);
   auto peculiar = [&](double& px, double& py, double& scale) {
     px = py = scale = 0;
     for (int k = 0; k < s.N; ++k) {
-      const double p = s.vx[k] - s.gamma_dot * s.y[k];
+      const double p = s.vx[k] - s.gamma_dot * s.y(k);
       px += p, py += s.vy[k], scale += std::abs(p) + std::abs(s.vy[k]);
     }
   };
   int crossings = 0;
   for (int step = 0; step < 3000; ++step) {
     std::vector<double> y_by_id(s.N);
-    for (int k = 0; k < s.N; ++k) y_by_id[s.id[k]] = s.y[k];
+    for (int k = 0; k < s.N; ++k) y_by_id[s.id[k]] = s.y(k);
     velocity_verlet_step(s, law, 0.2, false, false);
-    for (int k = 0; k < s.N; ++k) crossings += std::abs(s.y[k] - y_by_id[s.id[k]]) > 0.5 * s.L;
+    for (int k = 0; k < s.N; ++k) crossings += std::abs(s.y(k) - y_by_id[s.id[k]]) > 0.5 * s.L;
   }
   double px, py, scale;
   peculiar(px, py, scale);

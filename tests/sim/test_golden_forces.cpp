@@ -30,8 +30,8 @@ State golden_state(int threads) {
   s.threads = threads;
   for (int k = 0; k < golden::N; ++k) {
     s.diameter[k] = golden::diameter[k];
-    s.x[k] = golden::x[k];
-    s.y[k] = golden::y[k];
+    s.x(k) = golden::x[k];
+    s.y(k) = golden::y[k];
     s.vx[k] = golden::vx[k];
     s.vy[k] = golden::vy[k];
   }
@@ -67,7 +67,7 @@ Evaluation random_disks(double phi, int threads, PairPass pass) {
   s.threads = threads;
   build_neighbour_list(s);
   compute_pair_forces(s, SpringDashpot{0.3}, false, true, pass);
-  for (int k = 0; k < s.N; ++k) s.x[k] += 1e-3 * std::sin(k);  // some contacts end, some begin
+  for (int k = 0; k < s.N; ++k) s.x(k) += 1e-3 * std::sin(k);  // some contacts end, some begin
   Evaluation e;
   e.sums = compute_pair_forces(s, SpringDashpot{0.3}, true, true, pass);
   e.fx = s.fx, e.fy = s.fy;

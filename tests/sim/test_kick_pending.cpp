@@ -21,8 +21,7 @@ using jamflow::sim::testing::same_bits;
 namespace {
 
 void expect_same_state(const State& a, const State& b, int step) {
-  EXPECT_TRUE(same_bits(a.x, b.x)) << step;
-  EXPECT_TRUE(same_bits(a.y, b.y)) << step;
+  EXPECT_TRUE(same_bits(a.xy, b.xy)) << step;
   EXPECT_TRUE(same_bits(a.vx, b.vx)) << step;
   EXPECT_TRUE(same_bits(a.vy, b.vy)) << step;
   EXPECT_TRUE(same_bits(a.fx, b.fx)) << step;

@@ -54,18 +54,17 @@ TEST(LeesEdwards, CrossingTheTopReentersAtTheBottomShiftedAndSlowed) {
   s.L = 10;
   s.offset = 2.5;
   s.gamma_dot = 0.01;
-  s.x = {1.0};
-  s.y = {5.02};
+  s.set_positions({1.0}, {5.02});
   s.vx = {0.3};
   wrap_into_box(s, 0);
-  EXPECT_NEAR(s.y[0], -4.98, 1e-14);
-  EXPECT_NEAR(s.x[0], 1.0 - 2.5 + 10, 1e-14);  // x − δ, back into [0, L)
+  EXPECT_NEAR(s.y(0), -4.98, 1e-14);
+  EXPECT_NEAR(s.x(0), 1.0 - 2.5 + 10, 1e-14);  // x − δ, back into [0, L)
   EXPECT_NEAR(s.vx[0], 0.3 - 0.01 * 10, 1e-15);  // v_x − γ̇L
   // And the reverse through the bottom.
-  s.y[0] = -5.01;
+  s.y(0) = -5.01;
   wrap_into_box(s, 0);
-  EXPECT_NEAR(s.y[0], 4.99, 1e-14);
-  EXPECT_NEAR(s.x[0], 1.0, 1e-12);
+  EXPECT_NEAR(s.y(0), 4.99, 1e-14);
+  EXPECT_NEAR(s.x(0), 1.0, 1e-12);
   EXPECT_NEAR(s.vx[0], 0.3, 1e-15);
 }
 
@@ -80,7 +79,7 @@ TEST(NeighbourList, AtOffsetZeroEqualsThePlainPeriodicPairSet) {
   std::set<std::pair<int, int>> plain;
   for (int a = 0; a < s.N; ++a)
     for (int b = a + 1; b < s.N; ++b) {
-      double dx = s.x[a] - s.x[b], dy = s.y[a] - s.y[b];
+      double dx = s.x(a) - s.x(b), dy = s.y(a) - s.y(b);
       dx -= s.L * std::round(dx / s.L);
       dy -= s.L * std::round(dy / s.L);
       const double cut = 0.5 * (s.diameter[a] + s.diameter[b]) + s.list.skin;
@@ -120,7 +119,7 @@ TEST(NeighbourList, RebuildCarriesTheContactsOverSoNoneIsCountedNew) {
     const PairSums first = compute_pair_forces(s, law, true, true);
     ASSERT_GT(first.contacts, N / 4) << N;  // a test with few contacts would prove little
     EXPECT_EQ(first.new_contacts, first.contacts);
-    for (int k = 0; k < s.N; ++k) s.x[k] += 0.1 * s.L;  // positions to wrap: a real re-sort
+    for (int k = 0; k < s.N; ++k) s.x(k) += 0.1 * s.L;  // positions to wrap: a real re-sort
     build_neighbour_list(s);
     const PairSums again = compute_pair_forces(s, law, true, true);
     EXPECT_EQ(again.contacts, first.contacts) << N;
@@ -171,8 +170,7 @@ TEST(LeesEdwards, ContactAcrossTheTopAtLargeOffsetUsesTheImageTwoBoxesAway) {
   s.L = 10;
   s.offset = 9.9;
   s.gamma_dot = 0;
-  s.x = {0.05, 9.85};
-  s.y = {4.8, -4.8};
+  s.set_positions({0.05, 9.85}, {4.8, -4.8});
   s.diameter = {1.0, 1.0};
   build_neighbour_list(s);
   ASSERT_EQ(s.list.i.size(), 1u);

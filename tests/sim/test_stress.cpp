@@ -23,8 +23,7 @@ State hand_built() {
   s.gamma_dot = 0.01;
   s.list.skin = 0.2;
   s.diameter = {1, 1, 1, 1};
-  s.x = {3.0, 3.48 - 2.5, 7.0, 7.9};
-  s.y = {4.7, 5.34 - 10, 0.0, 0.0};
+  s.set_positions({3.0, 3.48 - 2.5, 7.0, 7.9}, {4.7, 5.34 - 10, 0.0, 0.0});
   s.vx = {0.0, 0.1, 0.0, 0.0};
   s.vy = {0.0, 0.0, 0.0, 0.0};
   return s;
@@ -63,9 +62,8 @@ TEST(Stress, KineticStressUsesPeculiarVelocities) {
   s.L = 20;
   s.gamma_dot = 0.05;
   s.diameter = {1, 1, 1};
-  s.x = {1, 8, 15};
-  s.y = {-9, 0.5, 9};
-  for (int k = 0; k < 3; ++k) s.vx[k] = s.gamma_dot * s.y[k];
+  s.set_positions({1, 8, 15}, {-9, 0.5, 9});
+  for (int k = 0; k < 3; ++k) s.vx[k] = s.gamma_dot * s.y(k);
   Sampler sampler(MeasureFlags{true, true, false, false, false, false});
   sampler.sample(s, PairSums{}, 1.0);
   EXPECT_NEAR(sampler.T.values.at(0), 0.0, 1e-30);
