@@ -17,7 +17,7 @@ const std::vector<std::string> observables = {
     "viscosity",  "omega",         "collision_rate", "tau_E_star", "tau_cE_star", "tau_omega_star",
     "tau_c_omega_star"};
 const std::vector<std::string> trailing = {"zeta", "t_c", "gamma_dot", "steps", "strain", "wall_s",
-                                           "particle_steps_per_s"};
+                                           "cpu_s", "particle_steps_per_s"};
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;

@@ -128,8 +128,9 @@ ReportDocument report_document(const ReportContent& c) {
   for (const auto& [state, n] : c.stats.by_state) rows.push_back({state, std::to_string(n)});
   rows.push_back({"total", std::to_string(c.stats.total)});
   d.table({"state", "runs"}, rows);
-  d.paragraph(fmt::format("Done runs: {:.3g} particle-steps, {:.3g} core-hours (wall time × threads).",
-                          c.stats.particle_steps, c.stats.core_hours));
+  d.paragraph(fmt::format("Done runs: {:.3g} particle-steps, {:.3g} core-hours (wall time × threads), "
+                          "{:.3g} CPU-hours (measured).",
+                          c.stats.particle_steps, c.stats.core_hours, c.stats.cpu_hours));
   if (!c.stats.failures.empty()) {
     d.paragraph("Failed runs:");
     d.bullets(c.stats.failures);

@@ -15,7 +15,9 @@ RunStatistics run_statistics(const std::vector<campaign::RunRecord>& runs) {
     const double N = r.params.value("N", 0.0);
     const double threads = r.params.value("threads", 1.0);
     s.particle_steps += N * r.summary.value("steps", 0.0);
-    s.core_hours += r.summary.value("wall_s", 0.0) * threads / 3600.0;
+    const double core_s = r.summary.value("wall_s", 0.0) * threads;
+    s.core_hours += core_s / 3600.0;
+    s.cpu_hours += r.summary.value("cpu_s", core_s) / 3600.0;
   }
   return s;
 }

@@ -15,6 +15,9 @@ struct RunStatistics {
   int total = 0;
   double particle_steps = 0;  ///< Σ N · steps over done runs
   double core_hours = 0;      ///< Σ wall_s · threads / 3600 over done runs
+  /// Σ cpu_s / 3600 over done runs (the CPU time they measured; under load less than the
+  /// core-hours), a run from before cpu_s counted at wall_s · threads.
+  double cpu_hours = 0;
   std::vector<std::string> failures;  ///< "<id>: <reason>"
 };
 

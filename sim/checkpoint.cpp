@@ -96,6 +96,7 @@ void fill(hid_t f, const nlohmann::json& parameters, const Checkpoint& c) {
     h5::attr(g.id(), "sample_steps", c.clock.sample_steps);
     h5::attr(g.id(), "prep_steps", c.clock.prep_steps);
     h5::attr(g.id(), "wall_before", c.clock.wall_before);
+    h5::attr(g.id(), "cpu_before", c.clock.cpu_before);
     h5::attr(g.id(), "steps_before", c.clock.steps_before);
   }
 }
@@ -178,6 +179,10 @@ Checkpoint read(const std::filesystem::path& path, const nlohmann::json& paramet
     c.clock.sample_steps = h5::attr_int(g.id(), "sample_steps");
     c.clock.prep_steps = h5::attr_int(g.id(), "prep_steps");
     c.clock.wall_before = h5::attr_double(g.id(), "wall_before");
+    // Checkpoints written before CPU time was kept: their sessions counted at their wall time
+    // (one thread's CPU time, had nothing else run; an overestimate under load).
+    c.clock.cpu_before = h5::has_attr(g.id(), "cpu_before") ? h5::attr_double(g.id(), "cpu_before")
+                                                            : c.clock.wall_before * parameters.value("threads", 1);
     c.clock.steps_before = h5::attr_int(g.id(), "steps_before");
   }
   set_pair_ranges(s);

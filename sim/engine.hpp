@@ -128,7 +128,7 @@ enum class RunStatus { done, failed, interrupted };
 struct RunOutcome {
   RunStatus status;
   /// Exactly what `jamflow sim` prints (DESIGN.md §6): parameters, zeta, t_c, gamma_dot,
-  /// each observable as {"mean", "err"}, steps, strain, wall_s, particle_steps_per_s,
+  /// each observable as {"mean", "err"}, steps, strain, wall_s, cpu_s, particle_steps_per_s,
   /// status ("done" | "failed") and, when failed, failure {step, particle, quantity, value}.
   /// Empty when interrupted.
   nlohmann::json summary;

@@ -119,6 +119,7 @@ void attr(hid_t loc, const std::string& name, const std::string& v) {
   check(H5Awrite(a.id(), type.id(), data.data()), "write attribute " + name);
 }
 double attr_double(hid_t loc, const std::string& name) { return read_attr<double>(loc, name, H5T_NATIVE_DOUBLE); }
+bool has_attr(hid_t loc, const std::string& name) { return checked(H5Aexists(loc, name.c_str()), "attribute " + name) > 0; }
 long long attr_int(hid_t loc, const std::string& name) { return read_attr<long long>(loc, name, H5T_NATIVE_LLONG); }
 std::string attr_string(hid_t loc, const std::string& name) {
   Handle a(checked(H5Aopen(loc, name.c_str(), H5P_DEFAULT), "open attribute " + name), H5Aclose);

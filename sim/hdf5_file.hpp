@@ -47,6 +47,7 @@ void attr(hid_t loc, const std::string& name, double v);
 void attr(hid_t loc, const std::string& name, long long v);
 void attr(hid_t loc, const std::string& name, const std::string& v);
 double attr_double(hid_t loc, const std::string& name);
+bool has_attr(hid_t loc, const std::string& name);
 long long attr_int(hid_t loc, const std::string& name);
 std::string attr_string(hid_t loc, const std::string& name);
 

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "sim/checkpoint.hpp"
 #include "sim/failure_check.hpp"
@@ -23,12 +24,22 @@ long long steps_for(double strain, double per_step) {
 
 const char* stage_name(Stage s) { return s == Stage::equilibrate ? "equilibrate" : "sample"; }
 
+/// CPU seconds as a run's cost is counted: the calling thread's alone when the run has one thread
+/// (so runs sharing a process, as the study's, each get their own), the whole process's when it
+/// has a team (jamflow sim and the workers run one run per process).
+double run_cpu_seconds(int threads) {
+  timespec t{};
+  clock_gettime(threads > 1 ? CLOCK_PROCESS_CPUTIME_ID : CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 }  // namespace
 
 RunOutcome run(const Parameters& p, const RunOptions& options) { return run_counted(p, options, nullptr); }
 
 RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* work_out, long long stop_at_step) {
   const auto t_start = Clock::now();
+  const double cpu_start = run_cpu_seconds(p.threads);
   const Derived d = derive(p);
   const nlohmann::json pj = parameters_to_json(p);
   const MeasureFlags flags = MeasureFlags::from(p.measure);
@@ -67,23 +78,28 @@ RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* w
 
   long long session_steps = restored ? 0 : clock.prep_steps;
   auto last_progress = t_start, last_checkpoint = t_start;
+  struct Totals {
+    double wall, cpu;
+    long long steps;
+  };
   auto totals = [&]() {
     const double wall = clock.wall_before + std::chrono::duration<double>(Clock::now() - t_start).count();
-    return std::pair{wall, clock.steps_before + session_steps};
+    return Totals{wall, clock.cpu_before + run_cpu_seconds(p.threads) - cpu_start, clock.steps_before + session_steps};
   };
   auto checkpoint_now = [&]() {
     if (o.files.checkpoint.empty()) return;
     complete_kick(c.state);
-    const auto [wall, steps] = totals();
+    const auto [wall, cpu, steps] = totals();
     RunClock saved = clock;
     saved.wall_before = wall;
+    saved.cpu_before = cpu;
     saved.steps_before = steps;
     std::swap(clock, saved);
     save_checkpoint(o.files.checkpoint, o.files.checkpoint_prev, pj, c);
     std::swap(clock, saved);
   };
   auto summary_base = [&](const char* status) {
-    const auto [wall, steps] = totals();
+    const auto [wall, cpu, steps] = totals();
     nlohmann::json j = {{"parameters", pj},
                         {"engine_version", engine_version()},
                         {"zeta", d.zeta},
@@ -94,6 +110,7 @@ RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* w
                         {"strain", clock.sheared_steps * per_step},
                         {"strain_sampled", clock.sample_steps * per_step},
                         {"wall_s", wall},
+                        {"cpu_s", cpu},
                         {"particle_steps_per_s", wall > 0 ? static_cast<double>(steps) * p.N / wall : 0.0},
                         {"status", status}};
     return j;
@@ -163,9 +180,9 @@ RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* w
       const auto now = Clock::now();
       if (o.on_progress && now - last_progress >= std::chrono::seconds(1)) {
         last_progress = now;
-        const auto [wall, steps] = totals();
+        const Totals t = totals();
         o.on_progress({stage_name(clock.stage), clock.sheared_steps, clock.sheared_steps * per_step,
-                       (equil_steps + sample_min) * per_step, wall > 0 ? steps * p.N / wall : 0.0});
+                       (equil_steps + sample_min) * per_step, t.wall > 0 ? t.steps * p.N / t.wall : 0.0});
       }
       if (std::chrono::duration<double>(now - last_checkpoint).count() >= o.checkpoint_interval_s) {
         checkpoint_now();

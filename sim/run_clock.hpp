@@ -12,6 +12,7 @@ struct RunClock {
   long long sample_steps = 0;   ///< steps since sampling started
   long long prep_steps = 0;     ///< integration steps of the preparation
   double wall_before = 0;       ///< wall seconds spent in earlier sessions (resumed runs)
+  double cpu_before = 0;        ///< CPU seconds spent in earlier sessions (run_cpu_seconds)
   long long steps_before = 0;   ///< integration steps done in earlier sessions
 };
 

@@ -114,7 +114,7 @@ bool eventually(P pred, double timeout_s) {
 
 /// A summary without the fields that measure the machine rather than the physics.
 inline nlohmann::json physics_of(nlohmann::json summary) {
-  for (const char* k : {"wall_s", "particle_steps_per_s"}) summary.erase(k);
+  for (const char* k : {"wall_s", "cpu_s", "particle_steps_per_s"}) summary.erase(k);
   return summary;
 }
 

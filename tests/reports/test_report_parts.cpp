@@ -13,6 +13,7 @@
 #include "reports/fit_plan.hpp"
 #include "reports/phase_diagram.hpp"
 #include "reports/report_document.hpp"
+#include "reports/run_statistics.hpp"
 #include "reports/theory_curves.hpp"
 
 namespace {
@@ -122,3 +123,20 @@ TEST(FitPlan, OhFitFallsBackToTheRangeBelowPhiJWhenNoAutomaticWindowPasses) {
 }
 
 }  // namespace
+
+TEST(RunStatistics, CoreHoursFromWallTimeAndCpuHoursAsMeasured) {
+  using jamflow::campaign::RunRecord;
+  using jamflow::campaign::RunState;
+  const std::vector<RunRecord> runs = {
+      {"a", RunState::done, "c", "", {{"N", 100}, {"threads", 2}}, {{"steps", 10}, {"wall_s", 3600}, {"cpu_s", 5400}}},
+      {"b", RunState::done, "c", "", {{"N", 50}}, {{"steps", 4}, {"wall_s", 1800}}},  // written before cpu_s
+      {"c", RunState::failed, "c", "overlap", {{"N", 10}}, {{"wall_s", 99}}},
+  };
+  const RunStatistics s = run_statistics(runs);
+  EXPECT_EQ(s.total, 3);
+  EXPECT_DOUBLE_EQ(s.particle_steps, 100 * 10 + 50 * 4);
+  EXPECT_DOUBLE_EQ(s.core_hours, 2 + 0.5);  // 3600 s × 2 threads, 1800 s × 1
+  EXPECT_DOUBLE_EQ(s.cpu_hours, 1.5 + 0.5);
+  ASSERT_EQ(s.failures.size(), 1u);
+  EXPECT_EQ(s.failures[0], "c: overlap");
+}

@@ -30,7 +30,7 @@ TEST(CliSim, PrintsTheSummaryJson) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "done");
   EXPECT_EQ(j["parameters"]["dispersity"], "mono");
-  for (const char* key : {"zeta", "t_c", "gamma_dot", "steps", "strain", "wall_s", "particle_steps_per_s"})
+  for (const char* key : {"zeta", "t_c", "gamma_dot", "steps", "strain", "wall_s", "cpu_s", "particle_steps_per_s"})
     EXPECT_TRUE(j.contains(key)) << key;
   for (const char* key : {"P_star", "eta_star", "T", "T_star", "Z", "pressure", "shear_stress", "viscosity", "omega",
                           "collision_rate", "tau_E_star", "tau_cE_star", "tau_omega_star", "tau_c_omega_star"}) {

@@ -40,6 +40,7 @@ Parameters small_run(const nlohmann::json& extra = nlohmann::json::object()) {
 /// The summary without what a stopwatch decides.
 nlohmann::json physics(nlohmann::json s) {
   s.erase("wall_s");
+  s.erase("cpu_s");
   s.erase("particle_steps_per_s");
   return s;
 }
@@ -106,6 +107,56 @@ TEST(Checkpoint, StopSignalInterruptsAndCheckpointsWithTheSignal) {
   const RunOutcome r = run(p, o);
   EXPECT_EQ(r.status, RunStatus::interrupted);
   EXPECT_TRUE(r.summary.is_null() || r.summary.empty());
+}
+
+double clock_attribute(const fs::path& checkpoint, const char* name) {
+  h5::Handle f = h5::open_file(checkpoint);
+  h5::Handle g = h5::open_group(f.id(), "clock");
+  return h5::attr_double(g.id(), name);
+}
+
+TEST(Checkpoint, CpuAndWallSecondsAreCarriedAcrossRestarts) {
+  // Most of the run in the first session, the rest after a restart: a resumed run that counted
+  // only its own session would report a fraction of the first session's seconds.
+  const Parameters p = small_run();
+  TempDir a, b;
+  RunOptions oa, ob;
+  oa.files = a.files();
+  ob.files = b.files();
+  const RunOutcome whole = run(p, oa);
+  ASSERT_EQ(whole.status, RunStatus::done);
+  const double cpu = whole.summary["cpu_s"].get<double>(), wall = whole.summary["wall_s"].get<double>();
+  EXPECT_GT(cpu, 0);
+  EXPECT_LE(cpu, wall + 1e-3);  // one thread: its CPU time cannot outrun the clock on the wall
+
+  const long long steps = whole.summary["steps"].get<long long>();
+  ASSERT_EQ(run_counted(p, ob, nullptr, steps * 9 / 10).status, RunStatus::interrupted);
+  const double cpu_first = clock_attribute(ob.files.checkpoint, "cpu_before");
+  const double wall_first = clock_attribute(ob.files.checkpoint, "wall_before");
+  EXPECT_GT(cpu_first, 0);
+  const RunOutcome resumed = run(p, ob);
+  ASSERT_EQ(resumed.status, RunStatus::done);
+  EXPECT_GT(resumed.summary["cpu_s"].get<double>(), cpu_first);
+  EXPECT_GT(resumed.summary["wall_s"].get<double>(), wall_first);
+  EXPECT_EQ(physics(resumed.summary).dump(), physics(whole.summary).dump());
+}
+
+TEST(Checkpoint, CheckpointWithoutCpuSecondsStillResumes) {
+  // Checkpoints written before cpu_s existed: the earlier sessions are counted at their wall time.
+  const Parameters p = small_run();
+  TempDir b;
+  RunOptions ob;
+  ob.files = b.files();
+  ASSERT_EQ(run_counted(p, ob, nullptr, 600).status, RunStatus::interrupted);
+  const double wall_first = clock_attribute(ob.files.checkpoint, "wall_before");
+  {
+    h5::Handle f(H5Fopen(ob.files.checkpoint.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
+    h5::Handle g = h5::open_group(f.id(), "clock");
+    ASSERT_GE(H5Adelete(g.id(), "cpu_before"), 0);
+  }
+  const RunOutcome resumed = run(p, ob);
+  ASSERT_EQ(resumed.status, RunStatus::done);
+  EXPECT_GE(resumed.summary["cpu_s"].get<double>(), wall_first);
 }
 
 TEST(Measure, OmittedMeasurementsSkipTheirWork) {

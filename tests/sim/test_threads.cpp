@@ -14,6 +14,7 @@ using jamflow::sim::testing::random_state;
 namespace {
 nlohmann::json physics(nlohmann::json s) {
   s.erase("wall_s");
+  s.erase("cpu_s");
   s.erase("particle_steps_per_s");
   s.erase("parameters");
   return s;
