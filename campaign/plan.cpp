@@ -41,10 +41,10 @@ nlohmann::json plan_json(const std::vector<Campaign>& campaigns, const std::file
   if (std::filesystem::exists(ws)) {
     for (auto& e : scan_workspace(ws, false)) state.emplace(e.id, std::move(e));
     for (const auto& r : WorkspaceReader(ws).runs())
-      if (r.state == RunState::done && r.summary.is_object() && r.summary.contains("particle_steps_per_s") &&
-          r.summary["particle_steps_per_s"].is_number()) {
+      if (r.state == RunState::done && r.summary.is_object()) {
         const RunCost c = run_cost(r.params);
-        model.samples.push_back({c.phi, c.N, r.summary["particle_steps_per_s"].get<double>() / c.threads});
+        if (const double rate = measured_rate(r.summary, static_cast<int>(c.threads)); rate > 0)
+          model.samples.push_back({c.phi, c.N, rate});
       }
   }
   nlohmann::json out = {{"workspace", ws.string()}, {"campaigns", nlohmann::json::array()}};

@@ -49,6 +49,16 @@ double log_interp(const std::array<std::array<double, 2>, K>& t, double x) {
 
 }  // namespace
 
+double measured_rate(const nlohmann::json& summary, int threads) {
+  auto number = [&](const char* key) {
+    return summary.contains(key) && summary[key].is_number() ? summary[key].get<double>() : 0.0;
+  };
+  const double rate = number("particle_steps_per_s"), wall = number("wall_s"), cpu = number("cpu_s");
+  if (rate <= 0) return 0;
+  if (wall > 0 && cpu > 0) return rate * wall / cpu;
+  return rate / std::max(1, threads);
+}
+
 double table_speed(double phi, double N) {
   std::array<std::array<double, 2>, 3> logN = by_N;
   for (auto& row : logN) row[0] = std::log(row[0]);

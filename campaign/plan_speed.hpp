@@ -6,10 +6,12 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace jamflow::campaign {
 
-/// One done run's measured rate: particle-steps per second per core (summary
-/// particle_steps_per_s / threads), at its φ and N.
+/// One done run's measured rate: particle-steps per second per core (measured_rate), at its
+/// φ and N.
 struct SpeedSample {
   double phi = 0;
   double N = 0;
@@ -21,6 +23,12 @@ struct SpeedSample {
 /// Δt = 0.2, skin 0.2. Log-linear in φ between the measured points, log-log in N, clamped at the
 /// table's ends.
 double table_speed(double phi, double N);
+
+/// A done run's particle-steps per CPU second, from its summary: particle_steps_per_s × wall_s
+/// / cpu_s (its particle-steps over the CPU seconds of all its threads: what a core gave it,
+/// however loaded the machine was), or particle_steps_per_s / threads for runs without cpu_s.
+/// 0 when the summary has no rate.
+double measured_rate(const nlohmann::json& summary, int threads);
 
 struct SpeedModel {
   std::vector<SpeedSample> samples;  ///< the workspace's done runs (may be empty)

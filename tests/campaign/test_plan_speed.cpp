@@ -49,6 +49,17 @@ TEST(PlanSpeed, DoneRunsScaleTheTableAtTheNearestPhi) {
   EXPECT_NE(m.source().find("4 done run(s)"), std::string::npos);
 }
 
+// A done run's rate per core: its particle-steps over its CPU seconds, so a run that waited for
+// a core half the time (wall twice its CPU) still measures the engine, not the queue.
+TEST(PlanSpeed, DoneRunRateIsPerCpuSecond) {
+  const nlohmann::json loaded = {{"particle_steps_per_s", 5e7}, {"wall_s", 20.0}, {"cpu_s", 10.0}};
+  EXPECT_DOUBLE_EQ(measured_rate(loaded, 1), 1e8);
+  const nlohmann::json team = {{"particle_steps_per_s", 3e8}, {"wall_s", 10.0}, {"cpu_s", 20.0}};  // 2 threads, 1.5x
+  EXPECT_DOUBLE_EQ(measured_rate(team, 2), 1.5e8);
+  EXPECT_DOUBLE_EQ(measured_rate({{"particle_steps_per_s", 3e8}, {"wall_s", 10.0}}, 2), 1.5e8);  // before cpu_s
+  EXPECT_DOUBLE_EQ(measured_rate({{"wall_s", 10.0}, {"cpu_s", 20.0}}, 1), 0);
+}
+
 // A campaign over φ = 0.80 and 0.84 without a workspace: its core-hours are the table's, run by
 // run, and not those of one speed for both (the 0.84 run costs 2.1× the 0.80 one).
 TEST(PlanSpeed, PlanCoreHoursAreTheSumOverRunsOfTheirOwnSpeed) {
