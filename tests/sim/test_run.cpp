@@ -45,6 +45,26 @@ nlohmann::json physics(nlohmann::json s) {
   return s;
 }
 
+RunOptions options_in(const TempDir& d) {
+  RunOptions o;
+  o.files = d.files();
+  return o;
+}
+
+/// A run done whole in one directory (files oa) and the same run interrupted and resumed in another (ob).
+struct WholeAndResumed {
+  TempDir a, b;
+  RunOptions oa, ob;
+  RunOutcome whole;
+  explicit WholeAndResumed(const Parameters& p) : oa(options_in(a)), ob(options_in(b)), whole(run(p, oa)) {}
+};
+
+double clock_attribute(const fs::path& checkpoint, const char* name) {
+  h5::Handle f = h5::open_file(checkpoint);
+  h5::Handle g = h5::open_group(f.id(), "clock");
+  return h5::attr_double(g.id(), name);
+}
+
 std::vector<double> dataset(const fs::path& file, const std::string& name) {
   h5::Handle f = h5::open_file(file);
   return h5::read_doubles(f.id(), name);
@@ -82,11 +102,9 @@ TEST(Checkpoint, InterruptedAndResumedRunIsBitIdentical) {
 
 TEST(Checkpoint, FallsBackToThePreviousWhenTheNewestIsUnreadable) {
   const Parameters p = small_run();
-  TempDir a, b;
-  RunOptions oa, ob;
-  oa.files = a.files();
-  ob.files = b.files();
-  const RunOutcome whole = run(p, oa);
+  WholeAndResumed t(p);
+  RunOptions& ob = t.ob;
+  const RunOutcome& whole = t.whole;
   run_counted(p, ob, nullptr, 400);
   run_counted(p, ob, nullptr, 800);
   {  // a torn newest checkpoint
@@ -100,8 +118,7 @@ TEST(Checkpoint, FallsBackToThePreviousWhenTheNewestIsUnreadable) {
 TEST(Checkpoint, StopSignalInterruptsAndCheckpointsWithTheSignal) {
   const Parameters p = small_run();
   TempDir a;
-  RunOptions o;
-  o.files = a.files();
+  RunOptions o = options_in(a);
   std::atomic<int> stop{15};
   o.stop_signal = &stop;
   const RunOutcome r = run(p, o);
@@ -109,21 +126,13 @@ TEST(Checkpoint, StopSignalInterruptsAndCheckpointsWithTheSignal) {
   EXPECT_TRUE(r.summary.is_null() || r.summary.empty());
 }
 
-double clock_attribute(const fs::path& checkpoint, const char* name) {
-  h5::Handle f = h5::open_file(checkpoint);
-  h5::Handle g = h5::open_group(f.id(), "clock");
-  return h5::attr_double(g.id(), name);
-}
-
 TEST(Checkpoint, CpuAndWallSecondsAreCarriedAcrossRestarts) {
   // Most of the run in the first session, the rest after a restart: a resumed run that counted
   // only its own session would report a fraction of the first session's seconds.
   const Parameters p = small_run();
-  TempDir a, b;
-  RunOptions oa, ob;
-  oa.files = a.files();
-  ob.files = b.files();
-  const RunOutcome whole = run(p, oa);
+  WholeAndResumed t(p);
+  RunOptions& ob = t.ob;
+  const RunOutcome& whole = t.whole;
   ASSERT_EQ(whole.status, RunStatus::done);
   const double cpu = whole.summary["cpu_s"].get<double>(), wall = whole.summary["wall_s"].get<double>();
   EXPECT_GT(cpu, 0);
@@ -145,8 +154,7 @@ TEST(Checkpoint, CheckpointWithoutCpuSecondsStillResumes) {
   // Checkpoints written before cpu_s existed: the earlier sessions are counted at their wall time.
   const Parameters p = small_run();
   TempDir b;
-  RunOptions ob;
-  ob.files = b.files();
+  RunOptions ob = options_in(b);
   ASSERT_EQ(run_counted(p, ob, nullptr, 600).status, RunStatus::interrupted);
   const double wall_first = clock_attribute(ob.files.checkpoint, "wall_before");
   {
