@@ -15,7 +15,7 @@ namespace {
 const std::vector<std::string> observables = {
     "P_star",     "eta_star",      "T",     "T_star",         "Z",          "pressure",    "shear_stress",
     "viscosity",  "omega",         "collision_rate", "tau_E_star", "tau_cE_star", "tau_omega_star",
-    "tau_c_omega_star"};
+    "tau_c_omega_star", "mean_flow_energy_ratio"};
 const std::vector<std::string> trailing = {"zeta", "t_c", "gamma_dot", "steps", "strain", "wall_s",
                                            "cpu_s", "particle_steps_per_s"};
 

@@ -26,6 +26,28 @@ MeanError scaled(MeanError m, double factor) {
   return m;
 }
 
+/// E/T with E = ½ Σ_b w_b [(u_b − γ̇ y_b)² − δu_b²]: the kinetic energy per particle of the
+/// time-averaged flow about the imposed profile γ̇ y (w_b the bin's share of the particles; δu_b²
+/// takes out what the noise of the bin means adds). T of eq. S:calc is taken about γ̇ y, so it
+/// counts this energy: a bent mean flow (composition bands, shear bands) raises T* and lowers P*
+/// (bench/study/reference/results_mean_flow_n20000.md). Error to first order in the δu_b.
+MeanError mean_flow_energy_ratio(const std::vector<MeanError>& u, const std::vector<double>& share,
+                                 const std::vector<double>& y, double gamma_dot, double T) {
+  double energy = 0, variance = 0;
+  bool converged = true;
+  for (std::size_t b = 0; b < u.size(); ++b) {
+    const double deviation = u[b].mean - gamma_dot * y[b];
+    energy += 0.5 * share[b] * (deviation * deviation - u[b].err * u[b].err);
+    variance += std::pow(share[b] * deviation * u[b].err, 2);
+    converged = converged && u[b].converged;
+  }
+  MeanError m;
+  m.mean = energy / T;
+  m.err = std::sqrt(variance) / T;
+  m.converged = converged;
+  return m;
+}
+
 }  // namespace
 
 Sampler::Sampler(const MeasureFlags& f) : flags(f) {
@@ -130,6 +152,15 @@ nlohmann::json Sampler::observables(const Parameters& p, const Derived& d, doubl
     put(j, "T", te);
     put(j, "T_star", scaled(te, (1 - p.e * p.e) / (g * g * s0 * s0)));
   }
+  if (flags.profile && flags.temperature && !T.values.empty() && samples() > 0) {
+    std::vector<double> share, y;
+    for (std::size_t b = 0; b < profile_count.size(); ++b) {
+      share.push_back(blocking_error(profile_count[b].values).mean / p.N);
+      y.push_back(bin_centre(b, std::sqrt(V)));
+    }
+    put(j, "mean_flow_energy_ratio",
+        mean_flow_energy_ratio(bin_velocities(), share, y, d.gamma_dot, blocking_error(T.values).mean));
+  }
   if (flags.contacts && !Z.values.empty()) put(j, "Z", blocking_error(Z.values));
   if (flags.collisions && !rate.values.empty()) {
     const MeanError re = blocking_error(rate.values);
@@ -190,14 +221,21 @@ double Sampler::worst_relative_error(const Parameters& p, const Derived& d, doub
   return worst;
 }
 
+std::vector<MeanError> Sampler::bin_velocities() const {
+  std::vector<MeanError> u;
+  for (std::size_t b = 0; b < profile_sum.size(); ++b)
+    u.push_back(ratio_error({&profile_sum[b].values, &profile_count[b].values},
+                            [](const std::vector<double>& m) { return m[1] > 0 ? m[0] / m[1] : 0.0; }));
+  return u;
+}
+
 VelocityProfile Sampler::profile(double L) const {
   VelocityProfile v;
-  for (int b = 0; b < static_cast<int>(profile_sum.size()); ++b) {
-    v.y.push_back(((b + 0.5) / profile_bins - 0.5) * L);
-    const MeanError u = ratio_error({&profile_sum[b].values, &profile_count[b].values},
-                                    [](const std::vector<double>& m) { return m[1] > 0 ? m[0] / m[1] : 0.0; });
-    v.u.push_back(u.mean);
-    v.u_err.push_back(u.err);
+  const std::vector<MeanError> u = bin_velocities();
+  for (std::size_t b = 0; b < u.size(); ++b) {
+    v.y.push_back(bin_centre(b, L));
+    v.u.push_back(u[b].mean);
+    v.u_err.push_back(u[b].err);
   }
   return v;
 }

@@ -53,6 +53,10 @@ struct Sampler {
   /// any of them is not.
   double worst_relative_error(const Parameters& p, const Derived& d, double V) const;
   VelocityProfile profile(double L) const;
+  /// Per bin of y, the mean x-velocity over the samples (Σ v_x over the count, blocked jackknife).
+  std::vector<MeanError> bin_velocities() const;
+  /// Centre of bin b of y (y from the box centre, DESIGN.md §1).
+  static double bin_centre(std::size_t b, double L) { return ((static_cast<double>(b) + 0.5) / profile_bins - 0.5) * L; }
 };
 
 }  // namespace jamflow::sim
