@@ -7,6 +7,7 @@
 //
 //   build-sim/bench/bench_engine --whole-run          # the whole table (+ one whole run)
 //   build-sim/bench/bench_engine --case bi2401 --threads 1 --particle-steps 2e7   # one row
+//   build-sim/bench/bench_engine --case bi200000 --threads 1 --skin 0.3           # another skin
 //
 // Rates are given per CPU second (process CPU time of all threads: what the cores spent) and
 // per wall second (what a user waits); on a shared machine only the first is reproducible
@@ -79,9 +80,12 @@ std::size_t state_bytes(const State& s) {
   return b;
 }
 
+/// --skin (the engine's default 0.2 unless given): the Verlet skin of every case.
+double skin = 0.2;
+
 Parameters params(const Case& c, int threads) {
   return parameters_from_json({{"N", c.N}, {"phi", c.phi}, {"e", c.e}, {"dispersity", c.dispersity},
-                               {"tau_c", 1.11e-3}, {"threads", threads}});
+                               {"tau_c", 1.11e-3}, {"threads", threads}, {"skin", skin}});
 }
 
 struct Row {
@@ -171,8 +175,9 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[a], "--particle-steps") && more) particle_steps = std::atof(argv[++a]);
     else if (!std::strcmp(argv[a], "--write-lammps") && more) lammps = argv[++a];
     else if (!std::strcmp(argv[a], "--whole-run")) whole = true;
+    else if (!std::strcmp(argv[a], "--skin") && more) skin = std::atof(argv[++a]);
     else {
-      std::fprintf(stderr, "usage: bench_engine [--case NAME]... [--threads 1,2] [--particle-steps 4e8] [--write-lammps FILE] [--whole-run]\n"
+      std::fprintf(stderr, "usage: bench_engine [--case NAME]... [--threads 1,2] [--particle-steps 4e8] [--write-lammps FILE] [--whole-run] [--skin 0.2]\n"
                            "cases: bi2401 bi2401m bi2401d bi2401j mono2401 bi20000 bi200000\n");
       return 2;
     }
