@@ -77,7 +77,8 @@ int cmd_table(const TableOptions& o) {
         return 2;
       }
     }
-    const std::string csv = campaign::table_csv(ws, o.campaign);
+    const std::string csv =
+        o.by_point ? campaign::table_by_point_csv(ws, o.campaign) : campaign::table_csv(ws, o.campaign);
     std::fwrite(csv.data(), 1, csv.size(), stdout);
     return 0;
   });

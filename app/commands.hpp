@@ -54,6 +54,7 @@ int cmd_status(const StatusOptions& o);
 struct TableOptions {
   std::string workspace = "workspace";
   std::string campaign;
+  bool by_point = false;
 };
 int cmd_table(const TableOptions& o);
 

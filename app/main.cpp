@@ -81,6 +81,8 @@ int main(int argc, char** argv) {
   auto* table_cmd = app.add_subcommand("table", "Tidy CSV of done runs on stdout");
   table_cmd->add_option("--workspace", table.workspace, "Workspace directory")->capture_default_str();
   table_cmd->add_option("--campaign", table.campaign, "Only runs of this campaign");
+  table_cmd->add_flag("--by-point", table.by_point,
+                      "One row per state point, its seeds combined (mean, error max(bars, seed spread), chi2/dof)");
 
   FitOptions fit;
   auto* fit_cmd = app.add_subcommand("fit", "Fit a model to a table (GSL nonlinear least squares)");

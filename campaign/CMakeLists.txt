@@ -18,6 +18,7 @@ add_library(jamflow_campaign
   status.cpp
   sweep_expansion.cpp
   table_csv.cpp
+  table_by_point.cpp
   worker.cpp
   workspace_index.cpp
   workspace_reader.cpp

@@ -6,27 +6,34 @@
 #include <fmt/format.h>
 
 #include "campaign/campaign.hpp"
+#include "campaign/table_columns.hpp"
 #include "sim/engine.hpp"
 
 namespace jamflow::campaign {
 
-namespace {
+namespace table_columns {
 
-const std::vector<std::string> observables = {
-    "P_star",     "eta_star",      "T",     "T_star",         "Z",          "pressure",    "shear_stress",
-    "viscosity",  "omega",         "collision_rate", "tau_E_star", "tau_cE_star", "tau_omega_star",
-    "tau_c_omega_star", "mean_flow_energy_ratio"};
-const std::vector<std::string> trailing = {"zeta", "t_c", "gamma_dot", "steps", "strain", "wall_s",
-                                           "cpu_s", "particle_steps_per_s"};
+const std::vector<std::string>& observables() {
+  static const std::vector<std::string> names = {
+      "P_star",        "eta_star",       "T",          "T_star",      "Z",
+      "pressure",      "shear_stress",   "viscosity",  "omega",       "collision_rate",
+      "tau_E_star",    "tau_cE_star",    "tau_omega_star", "tau_c_omega_star", "mean_flow_energy_ratio"};
+  return names;
+}
 
-std::string csv_field(const std::string& s) {
+std::vector<std::string> parameters() {
+  std::vector<std::string> keys = sim::parameter_keys();
+  if (std::find(keys.begin(), keys.end(), "predecessor") == keys.end()) keys.push_back("predecessor");
+  return keys;
+}
+
+std::string field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string out = "\"";
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
 
-/// Numbers as the shortest string that round-trips (fmt's default for doubles).
 std::string cell(const nlohmann::json& v) {
   if (v.is_null()) return "";
   if (v.is_number_integer()) return fmt::format("{}", v.get<long long>());
@@ -35,36 +42,23 @@ std::string cell(const nlohmann::json& v) {
     const double x = v.get<double>();
     return std::isfinite(x) ? fmt::format("{}", x) : (std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf"));
   }
-  if (v.is_string()) return csv_field(v.get<std::string>());
+  if (v.is_string()) return field(v.get<std::string>());
   if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
   if (v.is_array()) {
     std::vector<std::string> parts;
     for (const auto& x : v) parts.push_back(x.is_string() ? x.get<std::string>() : x.dump());
-    return csv_field(fmt::format("{}", fmt::join(parts, ";")));
+    return field(fmt::format("{}", fmt::join(parts, ";")));
   }
-  return csv_field(v.dump());
+  return field(v.dump());
 }
 
-std::vector<std::string> parameter_columns() {
-  std::vector<std::string> keys = sim::parameter_keys();
-  if (std::find(keys.begin(), keys.end(), "predecessor") == keys.end()) keys.push_back("predecessor");
-  return keys;
+std::string parameter_cell(const RunRecord& r, const std::string& key) {
+  const nlohmann::json v = r.params.contains(key) ? r.params[key] : nlohmann::json();
+  return key == "initial_temperature" && v.is_null() ? "auto" : cell(v);
 }
 
-}  // namespace
-
-std::string table_csv(const WorkspaceReader& ws, const std::string& campaign_name) {
-  const auto params = parameter_columns();
-  std::vector<std::string> header = {"id", "campaign"};
-  header.insert(header.end(), params.begin(), params.end());
-  for (const auto& o : observables) {
-    header.push_back(o);
-    header.push_back(o + "_err");
-  }
-  header.insert(header.end(), trailing.begin(), trailing.end());
-  std::string out = fmt::format("{}\n", fmt::join(header, ","));
-
-  auto runs = ws.runs();
+std::vector<const RunRecord*> done_rows(const WorkspaceReader& ws, const std::vector<RunRecord>& runs,
+                                        const std::string& campaign_name) {
   std::vector<const RunRecord*> rows;
   if (campaign_name.empty()) {
     for (const auto& r : runs) rows.push_back(&r);
@@ -75,14 +69,36 @@ std::string table_csv(const WorkspaceReader& ws, const std::string& campaign_nam
     for (const auto& id : ws.run_ids_of(campaign_name))
       if (auto it = by_id.find(id); it != by_id.end()) rows.push_back(it->second);
   }
-  for (const RunRecord* r : rows) {
-    if (r->state != RunState::done || !r->summary.is_object() || !r->params.is_object()) continue;
-    std::vector<std::string> cells = {r->id, csv_field(campaign_name.empty() ? r->campaign : campaign_name)};
-    for (const auto& k : params) {
-      const nlohmann::json v = r->params.contains(k) ? r->params[k] : nlohmann::json();
-      cells.push_back(k == "initial_temperature" && v.is_null() ? "auto" : cell(v));
-    }
-    for (const auto& o : observables) {
+  std::erase_if(rows, [](const RunRecord* r) {
+    return r->state != RunState::done || !r->summary.is_object() || !r->params.is_object();
+  });
+  return rows;
+}
+
+}  // namespace table_columns
+
+namespace {
+const std::vector<std::string> trailing = {"zeta", "t_c", "gamma_dot", "steps", "strain", "wall_s",
+                                           "cpu_s", "particle_steps_per_s"};
+}  // namespace
+
+std::string table_csv(const WorkspaceReader& ws, const std::string& campaign_name) {
+  using namespace table_columns;
+  const auto params = parameters();
+  std::vector<std::string> header = {"id", "campaign"};
+  header.insert(header.end(), params.begin(), params.end());
+  for (const auto& o : observables()) {
+    header.push_back(o);
+    header.push_back(o + "_err");
+  }
+  header.insert(header.end(), trailing.begin(), trailing.end());
+  std::string out = fmt::format("{}\n", fmt::join(header, ","));
+
+  const auto runs = ws.runs();
+  for (const RunRecord* r : done_rows(ws, runs, campaign_name)) {
+    std::vector<std::string> cells = {r->id, field(campaign_name.empty() ? r->campaign : campaign_name)};
+    for (const auto& k : params) cells.push_back(parameter_cell(*r, k));
+    for (const auto& o : observables()) {
       const auto& s = r->summary;
       const bool has = s.contains(o) && s[o].is_object();
       cells.push_back(has && s[o].contains("mean") ? cell(s[o]["mean"]) : "");

@@ -162,6 +162,11 @@ TEST(Commands, RunPlanStatusTableAndRerunComputesNothing) {
               std::string::npos);
   }
   EXPECT_EQ(run_command(cmd("table --workspace " + ws + " --campaign nosuch")).exit_code, 2);
+  // --by-point: the four runs are four state points of one seed each.
+  const auto bp = run_command(cmd("table --by-point --workspace " + ws + " --campaign small"));
+  ASSERT_EQ(bp.exit_code, 0) << bp.err;
+  EXPECT_EQ(bp.out.rfind("campaign,n_seeds,seeds,", 0), 0u) << bp.out.substr(0, 80);
+  EXPECT_EQ(std::count(bp.out.begin(), bp.out.end(), '\n'), 5);
 }
 
 TEST_F(Resume, SigtermCheckpointsExits143AndResumesToTheSameBits) {

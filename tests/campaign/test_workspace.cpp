@@ -216,6 +216,68 @@ TEST(Table, ColumnsOfTheSchemaAndOneRowPerDoneRun) {
   EXPECT_NE(only.find(cs[0].runs[1].id + ",other,32,0.81"), std::string::npos) << only;
 }
 
+TEST(Table, ByPointCombinesTheSeedsWithTheLargerOfBarsAndScatter) {
+  ScratchDir d;
+  write_text(d / "c.json", R"({"name": "seeds", "base": {"N": 32}, "sweep": {"phi": [0.80, 0.81]}, "replicas": [1, 2]})");
+  const auto cs = load_campaigns(d / "c.json");
+  const fs::path ws = d / "ws";
+  register_campaigns(cs, ws);
+  auto run_of = [&](double phi, int seed) {
+    for (const auto& r : cs[0].runs)
+      if (std::abs(r.params["phi"].get<double>() - phi) < 1e-12 && r.params["seed"].get<int>() == seed) return r.id;
+    ADD_FAILURE() << "no run phi " << phi << " seed " << seed;
+    return std::string();
+  };
+  // phi 0.80: P* 10 ± 0.1 and 11 ± 0.1 (the scatter wins: SE 0.5 against √0.02/2; χ²/dof 50),
+  // eta* 5 ± 1 and 5.1 ± 1 (the bars win: √2/2 against SE 0.05; χ²/dof 0.005), Z on seed 1 only.
+  auto summary = [](double P, double eta, bool z) {
+    nlohmann::json s = {{"status", "done"}, {"P_star", {{"mean", P}, {"err", 0.1}}},
+                        {"eta_star", {{"mean", eta}, {"err", 1.0}}}, {"strain", 8.0}, {"wall_s", 2.0}, {"cpu_s", 1.5}};
+    if (z) s["Z"] = {{"mean", 0.2}, {"err", 0.01}};
+    return s;
+  };
+  make_done(layout::run_dir(ws, run_of(0.80, 1)), summary(10, 5, true));
+  make_done(layout::run_dir(ws, run_of(0.80, 2)), summary(11, 5.1, false));
+  make_done(layout::run_dir(ws, run_of(0.81, 2)), summary(12, 6, false));  // its seed 1 is not done
+  std::istringstream lines(table_by_point_csv(WorkspaceReader(ws), "seeds"));
+  std::string header_line, line;
+  std::getline(lines, header_line);
+  auto split = [](const std::string& s) {
+    std::vector<std::string> v;
+    std::stringstream ss(s);
+    for (std::string c; std::getline(ss, c, ',');) v.push_back(c);
+    if (!s.empty() && s.back() == ',') v.push_back("");
+    return v;
+  };
+  const auto header = split(header_line);
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(lines, line)) rows.push_back(split(line));
+  ASSERT_EQ(rows.size(), 2u);
+  auto at = [&](std::size_t row, const std::string& col) {
+    const auto it = std::find(header.begin(), header.end(), col);
+    EXPECT_NE(it, header.end()) << col;
+    return it == header.end() ? std::string() : rows[row].at(static_cast<std::size_t>(it - header.begin()));
+  };
+  EXPECT_EQ(std::count(header.begin(), header.end(), "seed"), 0);
+  EXPECT_EQ(at(0, "n_seeds"), "2");
+  EXPECT_EQ(at(0, "seeds"), "1;2");
+  EXPECT_NEAR(std::stod(at(0, "P_star")), 10.5, 1e-12);
+  EXPECT_NEAR(std::stod(at(0, "P_star_err")), 0.5, 1e-12);
+  EXPECT_NEAR(std::stod(at(0, "P_star_chi2_dof")), 50, 1e-9);
+  EXPECT_NEAR(std::stod(at(0, "eta_star")), 5.05, 1e-12);
+  EXPECT_NEAR(std::stod(at(0, "eta_star_err")), std::sqrt(2.0) / 2, 1e-12);
+  EXPECT_NEAR(std::stod(at(0, "eta_star_chi2_dof")), 0.005, 1e-12);
+  EXPECT_EQ(at(0, "Z"), "0.2");  // one seed: its own value and bar, no χ²
+  EXPECT_EQ(at(0, "Z_err"), "0.01");
+  EXPECT_EQ(at(0, "Z_chi2_dof"), "");
+  EXPECT_EQ(at(0, "T"), "");
+  EXPECT_EQ(at(0, "cpu_s"), "3");
+  EXPECT_EQ(at(1, "n_seeds"), "1");
+  EXPECT_EQ(at(1, "seeds"), "2");
+  EXPECT_EQ(at(1, "phi"), "0.81");
+  EXPECT_EQ(at(1, "P_star_err"), "0.1");
+}
+
 TEST(Status, CountsByStateAndRowsPerRun) {
   ScratchDir d;
   const auto cs = four_runs(d);
