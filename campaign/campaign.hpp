@@ -81,7 +81,7 @@ class WorkspaceReader {
 /// Tidy CSV (DESIGN.md §6 `jamflow table`): one row per done run, parameter columns, then
 /// each observable and its `_err` column. `campaign_name` empty = every done run.
 std::string table_csv(const WorkspaceReader& ws, const std::string& campaign_name = "");
-/// `jamflow table --by-point`: one row per state point (every parameter but the seed), its
+/// `jamflow table --by-point`: one row per state point (every parameter but seed and predecessor), its
 /// replicas combined (docs/campaign-schema.md): the seeds' plain mean, the larger of the
 /// propagated bar and the seeds' standard error, and χ²/dof of the seeds against their bars.
 std::string table_by_point_csv(const WorkspaceReader& ws, const std::string& campaign_name = "");

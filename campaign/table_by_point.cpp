@@ -51,9 +51,11 @@ Combined combine(const Replicas& r) {
 
 std::string table_by_point_csv(const WorkspaceReader& ws, const std::string& campaign_name) {
   using namespace table_columns;
+  // A point is every parameter but the seed, and but the predecessor (a continuation's start,
+  // which is another run for every seed).
   std::vector<std::string> params;
   for (const auto& k : parameters())
-    if (k != "seed") params.push_back(k);
+    if (k != "seed" && k != "predecessor") params.push_back(k);
   std::vector<std::string> header = {"campaign", "n_seeds", "seeds"};
   header.insert(header.end(), params.begin(), params.end());
   for (const auto& o : observables()) {
@@ -64,7 +66,7 @@ std::string table_by_point_csv(const WorkspaceReader& ws, const std::string& cam
   header.insert(header.end(), {"strain", "wall_s", "cpu_s"});
   std::string out = fmt::format("{}\n", fmt::join(header, ","));
 
-  // State points in order of their first run; a point is its parameter cells but the seed.
+  // State points in order of their first run.
   const auto runs = ws.runs();
   std::vector<std::vector<const RunRecord*>> points;
   std::map<std::vector<std::string>, std::size_t> index;

@@ -152,7 +152,8 @@ nlohmann::json Sampler::observables(const Parameters& p, const Derived& d, doubl
     put(j, "T", te);
     put(j, "T_star", scaled(te, (1 - p.e * p.e) / (g * g * s0 * s0)));
   }
-  if (flags.profile && flags.temperature && !T.values.empty() && samples() > 0) {
+  // (Not for a run without thermal motion, T = 0: no share to give.)
+  if (flags.profile && flags.temperature && !T.values.empty() && samples() > 0 && blocking_error(T.values).mean > 0) {
     std::vector<double> share, y;
     for (std::size_t b = 0; b < profile_count.size(); ++b) {
       share.push_back(blocking_error(profile_count[b].values).mean / p.N);

@@ -278,6 +278,23 @@ TEST(Table, ByPointCombinesTheSeedsWithTheLargerOfBarsAndScatter) {
   EXPECT_EQ(at(1, "P_star_err"), "0.1");
 }
 
+TEST(Table, ByPointJoinsTheSeedsOfAContinuationChain) {
+  // In a chain each seed's second run has its own predecessor: still one state point.
+  ScratchDir d;
+  write_text(d / "c.json", R"({"name": "chain", "base": {"N": 32}, "protocol": "continuation",
+    "continuation_axis": "tau_c", "sweep": {"tau_c": [1e-3, 1e-4]}, "replicas": [1, 2]})");
+  const auto cs = load_campaigns(d / "c.json");
+  const fs::path ws = d / "ws";
+  register_campaigns(cs, ws);
+  ASSERT_EQ(cs[0].runs.size(), 4u);
+  for (const auto& r : cs[0].runs)
+    make_done(layout::run_dir(ws, r.id), {{"status", "done"}, {"P_star", {{"mean", 10.0}, {"err", 0.1}}}});
+  const std::string csv = table_by_point_csv(WorkspaceReader(ws));
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3) << csv;  // header + one row per tau_c
+  EXPECT_EQ(csv.find("predecessor"), std::string::npos);
+  EXPECT_NE(csv.find(",2,1;2,"), std::string::npos) << csv;
+}
+
 TEST(Status, CountsByStateAndRowsPerRun) {
   ScratchDir d;
   const auto cs = four_runs(d);
