@@ -96,4 +96,8 @@ TEST(MeanFlow, OnlyWithProfileAndTemperature) {
   const State s = flow_state(0.03, 0.02);
   EXPECT_FALSE(observables_of(s, MeasureFlags{true, true, false, false, false, false}, 4).contains("mean_flow_energy_ratio"));
   EXPECT_FALSE(observables_of(s, MeasureFlags{false, false, false, false, true, false}, 4).contains("mean_flow_energy_ratio"));
+  // Disks moving exactly with the imposed flow: T = 0, no share of it to give (not inf or NaN).
+  const nlohmann::json still = observables_of(flow_state(0, 0), kTemperatureAndProfile, 4);
+  EXPECT_EQ(still["T"]["mean"].get<double>(), 0.0);
+  EXPECT_FALSE(still.contains("mean_flow_energy_ratio"));
 }
