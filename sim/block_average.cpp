@@ -61,6 +61,12 @@ void Series::add(double v) {
   per_entry *= 2;
 }
 
+double series_mean(const std::vector<double>& values) {
+  double sum = 0;
+  for (double v : values) sum += v;
+  return sum / static_cast<double>(values.size());
+}
+
 MeanError blocking_error(const std::vector<double>& values) {
   MeanError r;
   const std::size_t n0 = values.size();
@@ -69,9 +75,7 @@ MeanError blocking_error(const std::vector<double>& values) {
     r.converged = false;
     return r;
   }
-  double sum = 0;
-  for (double v : values) sum += v;
-  r.mean = sum / static_cast<double>(n0);
+  r.mean = series_mean(values);
   if (n0 < 2) {
     r.err = std::numeric_limits<double>::quiet_NaN();
     r.converged = false;

@@ -37,6 +37,8 @@ inline constexpr long long plateau_err_blocks = 32;  ///< levels pooled into the
 inline constexpr long long plateau_check_blocks = 8; ///< levels that must not rise above it
 inline constexpr long long fallback_min_blocks = 4;  ///< levels used when not converged
 
+/// The plain mean of a series, summed in order (the mean blocking_error reports, to the bit).
+double series_mean(const std::vector<double>& values);
 /// Mean and blocking error. The series is blocked pairwise repeatedly; the optimal level is the
 /// first whose block size B satisfies Lee et al.'s B³ > 2 n (err_B/err_1)⁴ and that still has
 /// ≥ 32 blocks, and the curve must not rise significantly (3σ of each level's own uncertainty)

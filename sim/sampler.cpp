@@ -151,16 +151,15 @@ nlohmann::json Sampler::observables(const Parameters& p, const Derived& d, doubl
     const MeanError te = blocking_error(T.values);
     put(j, "T", te);
     put(j, "T_star", scaled(te, (1 - p.e * p.e) / (g * g * s0 * s0)));
-  }
-  // (Not for a run without thermal motion, T = 0: no share to give.)
-  if (flags.profile && flags.temperature && !T.values.empty() && samples() > 0 && blocking_error(T.values).mean > 0) {
-    std::vector<double> share, y;
-    for (std::size_t b = 0; b < profile_count.size(); ++b) {
-      share.push_back(blocking_error(profile_count[b].values).mean / p.N);
-      y.push_back(bin_centre(b, std::sqrt(V)));
+    // (Not for a run without thermal motion, T = 0: no share to give.)
+    if (flags.profile && te.mean > 0) {
+      std::vector<double> share, y;
+      for (std::size_t b = 0; b < profile_count.size(); ++b) {
+        share.push_back(series_mean(profile_count[b].values) / p.N);
+        y.push_back(bin_centre(b, std::sqrt(V)));
+      }
+      put(j, "mean_flow_energy_ratio", mean_flow_energy_ratio(bin_velocities(), share, y, d.gamma_dot, te.mean));
     }
-    put(j, "mean_flow_energy_ratio",
-        mean_flow_energy_ratio(bin_velocities(), share, y, d.gamma_dot, blocking_error(T.values).mean));
   }
   if (flags.contacts && !Z.values.empty()) put(j, "Z", blocking_error(Z.values));
   if (flags.collisions && !rate.values.empty()) {

@@ -38,15 +38,23 @@ State flow_state(double bend, double c) {
   return s;
 }
 
+/// The summary's observables of the samples taken (the box and shear rate of flow_state).
+nlohmann::json observables_of(const Sampler& sampler) {
+  Parameters p;
+  p.N = kParticles;
+  Derived d{};
+  d.gamma_dot = kGammaDot;
+  return sampler.observables(p, d, kL * kL);
+}
+
 nlohmann::json observables_of(const State& s, const MeasureFlags& flags, int samples) {
   Sampler sampler(flags);
   for (int k = 0; k < samples; ++k) sampler.sample(s, PairSums{}, 1.0);
-  Parameters p;
-  p.N = s.N;
-  Derived d{};
-  d.gamma_dot = s.gamma_dot;
-  return sampler.observables(p, d, s.L * s.L);
+  return observables_of(sampler);
 }
+
+/// A bin's mean of sin(2π y/L) over its 50 equally spaced disks is sin(2π y_b/L) times this.
+const double kBinSinc = std::sin(std::numbers::pi / 20) / (50 * std::sin(std::numbers::pi / kParticles));
 
 const MeasureFlags kTemperatureAndProfile{false, true, false, false, true, false};
 
@@ -56,8 +64,7 @@ TEST(MeanFlow, BentFlowEnergyIsItsShareOfTheTemperature) {
   // Bin b holds 50 equally spaced disks, so its mean of sin(2π y/L) is sin(2π y_b/L) D with
   // D = sin(π/20) / (50 sin(π/1000)); over the 20 bin centres the mean of sin² is 1/2, over the
   // 1000 disks too. So E = A² D²/4 and T = (A²/2 + c²)/2 (eq. S:calc, peculiar momenta about γ̇ y).
-  const double A = 0.03, c = 0.02;
-  const double D = std::sin(std::numbers::pi / 20) / (50 * std::sin(std::numbers::pi / kParticles));
+  const double A = 0.03, c = 0.02, D = kBinSinc;
   const nlohmann::json j = observables_of(flow_state(A, c), kTemperatureAndProfile, 8);
   ASSERT_TRUE(j.contains("mean_flow_energy_ratio"));
   EXPECT_NEAR(j["T"]["mean"].get<double>(), (A * A / 2 + c * c) / 2, 1e-15);
@@ -81,13 +88,8 @@ TEST(MeanFlow, BinNoiseIsTakenOut) {
   Sampler sampler(kTemperatureAndProfile);
   sampler.sample(flow_state(A, 0.02), PairSums{}, 1.0);
   sampler.sample(flow_state(-A, 0.02), PairSums{}, 1.0);
-  Parameters p;
-  p.N = kParticles;
-  Derived d{};
-  d.gamma_dot = kGammaDot;
-  const nlohmann::json j = sampler.observables(p, d, kL * kL);
-  const double T = j["T"]["mean"].get<double>();
-  const double D = std::sin(std::numbers::pi / 20) / (50 * std::sin(std::numbers::pi / kParticles));
+  const nlohmann::json j = observables_of(sampler);
+  const double T = j["T"]["mean"].get<double>(), D = kBinSinc;
   const double expected = -A * A * D * D / 4 / T;
   EXPECT_NEAR(j["mean_flow_energy_ratio"]["mean"].get<double>(), expected, 1e-12 * std::abs(expected));
 }

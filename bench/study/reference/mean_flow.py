@@ -19,15 +19,13 @@ Standard library plus h5dump (Debian: hdf5-tools).
 import argparse
 import json
 import math
-import re
+import os
 import statistics as st
-import subprocess
+import sys
 
-
-def dataset(path, name):
-    out = subprocess.run(["h5dump", "-d", name, "-w", "0", "-y", path], capture_output=True, text=True, check=True).stdout
-    body = out.split("DATA {", 1)[1].rsplit("}", 2)[0]
-    return [float(v) for v in re.findall(r"[-+0-9.eE]+(?=[,\s])", body)]
+# h5dump readers shared with the composition study (same script family, same h5dump parsing).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "adaptive_sweep"))
+from composition_mode import dataset, snapshot_count  # noqa: E402
 
 
 def pearson(x, y):
@@ -79,8 +77,7 @@ def composition(rows):
         bins = len(y)
         dev = [ui - g * yi for yi, ui in zip(y, u)]  # periodic in y: the Lees-Edwards jump is g L
         rate = [(dev[(k + 1) % bins] - dev[(k - 1) % bins]) / (2 * L / bins) / g for k in range(bins)]
-        listing = subprocess.run(["h5dump", "-n", h], capture_output=True, text=True, check=True).stdout
-        snaps = sorted(set(re.findall(r"/snapshots/(\d+)\s", listing)))
+        snaps = range(snapshot_count(h))
         if not snaps:
             raise SystemExit(f"mean_flow.py: {r['dir']} has no snapshots (measure them for --composition)")
         fraction = [0.0] * bins
