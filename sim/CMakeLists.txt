@@ -6,6 +6,7 @@ add_library(jamflow_sim
   pair_forces.cpp
   integrator.cpp
   preparation.cpp
+  overlap_removal.cpp
   block_average.cpp
   sampler.cpp
   hdf5_file.cpp

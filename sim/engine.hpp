@@ -92,7 +92,10 @@ Derived derive(const Parameters& p);
 /// prefix-averaged reported one (block_average.hpp; README "Adaptive stop against a fixed
 /// strain"): adaptive runs stop earlier (AR(1): 0.6–0.7× revision 4's length); fixed-strain
 /// runs keep their bits (the stop rule is not called when target_rel_error = 0).
-inline constexpr int engine_revision = 5;
+/// Revision 6: overlap removal by FIRE instead of gradient descent (overlap_removal.hpp):
+/// 300–1100 force evaluations instead of 10 000–17 000 below jamming, lower energies above
+/// it; every prepared state, so every result, changes.
+inline constexpr int engine_revision = 6;
 
 /// Engine version recorded in every run (outside the run's hash); a different value marks a
 /// run "stale". It names the revision, not the git commit, so unrelated commits keep runs.

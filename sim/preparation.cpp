@@ -12,6 +12,7 @@
 #include "sim/integrator.hpp"
 #include "sim/lees_edwards_box.hpp"
 #include "sim/neighbour_list.hpp"
+#include "sim/overlap_removal.hpp"
 #include "sim/pair_forces.hpp"
 #include "sim/result_file.hpp"
 
@@ -19,51 +20,6 @@ namespace jamflow::sim {
 namespace {
 
 double g2(double phi) { return (1 - 7 * phi / 16) / ((1 - phi) * (1 - phi)); }  // Henderson
-
-double elastic_energy(const State& s) {
-  double e = 0;
-  for (std::size_t k = 0; k < s.list.i.size(); ++k) {
-    const int i = s.list.i[k], j = s.list.j[k];
-    const PairVector r = nearest_image(s.x(i), s.y(i), s.x(j), s.y(j), s.L, 1 / s.L, s.offset);
-    const double sigma = 0.5 * (s.diameter[i] + s.diameter[j]);
-    const double d = sigma - std::sqrt(r.dx * r.dx + r.dy * r.dy);
-    if (d > 0) e += 0.5 * d * d;
-  }
-  return e;
-}
-
-/// Gradient descent x += α F with the step capped, until the elastic energy per particle is
-/// negligible (< 1e-10, overlaps ~1e-5 σ, far below thermal ones) or falls by less than 2%
-/// per 100 iterations (above jamming overlaps cannot vanish; below it the last decades of a
-/// slow exponential decay do not matter for a state that is heated and sheared next).
-long long remove_overlaps(State& s) {
-  const SpringDashpot law{0.0};
-  const double alpha = 0.1, cap = 0.05;
-  long long it = 0;
-  double last = std::numeric_limits<double>::infinity();
-  for (; it < 20000; ++it) {
-    compute_pair_forces(s, law, false, false);
-    double drift2 = 0;
-    for (int k = 0; k < s.N; ++k) {
-      double dx = alpha * s.fx[k], dy = alpha * s.fy[k];
-      const double m = std::sqrt(dx * dx + dy * dy);
-      if (m > cap) dx *= cap / m, dy *= cap / m;
-      s.x(k) += dx;
-      s.y(k) += dy;
-      s.ux[k] += dx;
-      s.uy[k] += dy;
-      drift2 = std::max(drift2, s.ux[k] * s.ux[k] + s.uy[k] * s.uy[k]);
-    }
-    s.list.max_drift2 = std::max(s.list.max_drift2, drift2);
-    if (needs_rebuild(s.list)) build_neighbour_list(s);
-    if (it % 100 == 99) {
-      const double e = elastic_energy(s) / s.N;
-      if (e < 1e-10 || e > 0.98 * last) break;
-      last = e;
-    }
-  }
-  return it;
-}
 
 void draw_velocities(State& s, gsl_rng* rng, double T0) {
   for (int k = 0; k < s.N; ++k) {
@@ -122,7 +78,7 @@ State prepare_state(const Parameters& p, const Derived& d, double T0, long long&
     s.y(k) = (gsl_rng_uniform(rng.get()) - 0.5) * d.L;
   }
   build_neighbour_list(s);
-  steps = remove_overlaps(s);
+  steps = remove_overlaps(s).iterations;
 
   // Unsheared elastic MD (ζ = 0, γ̇ = 0) for 100 time units, then back to exactly T0.
   draw_velocities(s, rng.get(), T0);

@@ -1,6 +1,6 @@
 #pragma once
 // Preparation protocol (paper section 3.3, DESIGN.md §1): random positions at the target φ,
-// overlap removal by gradient descent until the elastic energy stops falling, a short
+// overlap removal (FIRE, overlap_removal.hpp) until the elastic energy vanishes or stops falling, a short
 // unsheared elastic MD at the initial temperature, then the γ̇ y profile imposed.
 
 #include <cstdint>

@@ -4,6 +4,7 @@ jamflow_test(test_sim_collisions SOURCES test_binary_collision.cpp LIBS jamflow_
 jamflow_test(test_sim_lees_edwards SOURCES test_lees_edwards.cpp LIBS jamflow_sim GSL::gsl LABELS sim)
 jamflow_test(test_sim_stress SOURCES test_stress.cpp LIBS jamflow_sim LABELS sim)
 jamflow_test(test_sim_mean_flow SOURCES test_mean_flow.cpp LIBS jamflow_sim LABELS sim)
+jamflow_test(test_sim_overlap_removal SOURCES test_overlap_removal.cpp LIBS jamflow_sim GSL::gsl LABELS sim)
 jamflow_test(test_sim_golden_forces SOURCES test_golden_forces.cpp LIBS jamflow_sim LABELS sim)
 jamflow_test(test_sim_conservation SOURCES test_conservation.cpp LIBS jamflow_sim GSL::gsl LABELS sim)
 jamflow_test(test_sim_block_average SOURCES test_block_average.cpp LIBS jamflow_sim GSL::gsl LABELS sim)
