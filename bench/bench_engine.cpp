@@ -5,7 +5,7 @@
 // is not what is measured) and sheared 2000 steps before the clock starts; every thread count
 // starts from the same copy of that state.
 //
-//   build-sim/bench/bench_engine --whole-run          # the whole table (+ one whole run)
+//   build-sim/bench/bench_engine --whole-run          # the whole table (+ a whole run per case)
 //   build-sim/bench/bench_engine --case bi2401 --threads 1 --particle-steps 2e7   # one row
 //   build-sim/bench/bench_engine --case bi200000 --threads 1 --skin 0.3           # another skin
 //
@@ -167,7 +167,7 @@ int main(int argc, char** argv) {
   std::vector<int> threads = {1, 2};
   double particle_steps = 4e8;  // ~3 s per row at the target rate
   std::string lammps;           // --write-lammps FILE: the prepared state of the (one) case
-  bool whole = false;           // --whole-run: add one whole run of the first case
+  bool whole = false;           // --whole-run: add a whole run of each case
   for (int a = 1; a < argc; ++a) {
     const bool more = a + 1 < argc;
     if (!std::strcmp(argv[a], "--case") && more) names.push_back(argv[++a]);
@@ -206,15 +206,19 @@ int main(int argc, char** argv) {
                   speedup, r.pairs, r.steps_per_build, r.Z, r.bytes_per_particle);
       std::fflush(stdout);
     }
-  }
-  if (whole) {
-    // One whole run as `jamflow sim` does it (preparation, transient and sampling, strain
-    // 1 + 2): its own particle_steps_per_s, which counts preparation steps too (wall time).
-    const Case& c = cases[0];
-    Parameters p = params(c, threads.front());
-    p.strain_equil = 1.0, p.strain_sample = 2.0;
-    const double rate = run(p).summary["particle_steps_per_s"].get<double>();
-    std::printf("| whole run %s, strain 1 + 2, preparation incl. | %d | | %.3g | | | | | |\n", c.label, p.threads, rate);
+    if (whole) {
+      // One whole run as `jamflow sim` does it (preparation, transient and sampling, strain
+      // 1 + 2) on the first thread count: its particle_steps_per_s (N × every integration
+      // step, preparation included, per wall second) and the same per CPU second.
+      Parameters p = params(c, threads.front());
+      p.strain_equil = 1.0, p.strain_sample = 2.0;
+      const nlohmann::json summary = run(p).summary;
+      const double rate = summary["particle_steps_per_s"].get<double>();
+      const double cpu_rate = rate * summary["wall_s"].get<double>() / summary["cpu_s"].get<double>();
+      std::printf("| whole run %s, strain 1 + 2, preparation incl. | %d | %.3g | %.3g | | | | | |\n", c.label, p.threads,
+                  cpu_rate, rate);
+      std::fflush(stdout);
+    }
   }
   std::printf("\nload average at end: %s\n", loadavg().c_str());
 }

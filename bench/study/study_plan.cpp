@@ -110,6 +110,9 @@ struct Builder {
     // An adaptive run's stop, hence its result, depends on the engine revision's stop rule
     // (revisions 4 and 5 changed it, fixed-strain bits did not): its key names the revision, so
     // runs.csv keeps each revision's adaptive lines apart and a new rule is measured afresh.
+    // Revision 6 (the preparation by FIRE) changed every run's bits but not the steady state
+    // (README "Preparation by FIRE"): fixed-strain keys do not name it, so the stored runs of
+    // earlier revisions stay usable; each line of runs.csv records its engine_version.
     nlohmann::json identity = params;
     if (params.value("target_rel_error", 0.0) > 0 && sim::engine_revision >= 5) identity["engine_revision"] = sim::engine_revision;
     const std::string key = job_key(identity);
