@@ -2,7 +2,9 @@
 // run exactly as run() drives it (collision tracking every step, virial and kinetic sums every
 // sample_every = 10 steps, failure checks), τ_c* = 1.11e-3, for the cases on 1 and 2
 // threads, printed as the Markdown table of the README. Each case is prepared once (preparation
-// is not what is measured) and sheared 2000 steps before the clock starts; every thread count
+// is not what is measured) and sheared to strain 2 before the clock starts (--pre-strain S;
+// a default run samples after strain_equil = 2; until 2026-12-21 it was 2000 steps, strain 0.2,
+// whose state, still in the transient, runs 6–18 % slower at N = 20000); every thread count
 // starts from the same copy of that state.
 //
 //   build-sim/bench/bench_engine --whole-run          # the whole table (+ a whole run per case)
@@ -17,6 +19,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -82,6 +85,7 @@ std::size_t state_bytes(const State& s) {
 
 /// --skin (the engine's default 0.2 unless given): the Verlet skin of every case.
 double skin = 0.2;
+double pre_strain = 2.0;  // strain sheared before the clock starts
 
 Parameters params(const Case& c, int threads) {
   return parameters_from_json({{"N", c.N}, {"phi", c.phi}, {"e", c.e}, {"dispersity", c.dispersity},
@@ -176,8 +180,9 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[a], "--write-lammps") && more) lammps = argv[++a];
     else if (!std::strcmp(argv[a], "--whole-run")) whole = true;
     else if (!std::strcmp(argv[a], "--skin") && more) skin = std::atof(argv[++a]);
+    else if (!std::strcmp(argv[a], "--pre-strain") && more) pre_strain = std::atof(argv[++a]);
     else {
-      std::fprintf(stderr, "usage: bench_engine [--case NAME]... [--threads 1,2] [--particle-steps 4e8] [--write-lammps FILE] [--whole-run] [--skin 0.2]\n"
+      std::fprintf(stderr, "usage: bench_engine [--case NAME]... [--threads 1,2] [--particle-steps 4e8] [--write-lammps FILE] [--whole-run] [--skin 0.2] [--pre-strain 2]\n"
                            "cases: bi2401 bi2401m bi2401d bi2401j mono2401 bi20000 bi200000\n");
       return 2;
     }
@@ -193,7 +198,8 @@ int main(int argc, char** argv) {
     State s = prepare_state(p1, d, auto_initial_temperature(p1, d), prep_steps);
     const SpringDashpot law{d.zeta};
     initial_forces(s, law, true);
-    for (int k = 0; k < 2000; ++k) velocity_verlet_step(s, law, p1.dt, false, true);  // leave the start
+    const long long pre_steps = std::llround(pre_strain / (d.gamma_dot * p1.dt));
+    for (long long k = 0; k < pre_steps; ++k) velocity_verlet_step(s, law, p1.dt, false, true);  // leave the start
     if (!lammps.empty()) write_lammps(s, d, lammps);
     const long long steps = std::max<long long>(200, static_cast<long long>(particle_steps / c.N));
     double wall1 = 0;
