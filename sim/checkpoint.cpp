@@ -98,6 +98,8 @@ void fill(hid_t f, const nlohmann::json& parameters, const Checkpoint& c) {
     h5::attr(g.id(), "wall_before", c.clock.wall_before);
     h5::attr(g.id(), "cpu_before", c.clock.cpu_before);
     h5::attr(g.id(), "steps_before", c.clock.steps_before);
+    h5::attr(g.id(), "overlap_removal_steps", c.clock.overlap_removal_steps);
+    h5::attr(g.id(), "overlap_energy_per_particle", c.clock.overlap_energy_per_particle);
   }
 }
 
@@ -184,6 +186,10 @@ Checkpoint read(const std::filesystem::path& path, const nlohmann::json& paramet
     c.clock.cpu_before = h5::has_attr(g.id(), "cpu_before") ? h5::attr_double(g.id(), "cpu_before")
                                                             : c.clock.wall_before * parameters.value("threads", 1);
     c.clock.steps_before = h5::attr_int(g.id(), "steps_before");
+    if (h5::has_attr(g.id(), "overlap_removal_steps")) {  // (absent in checkpoints before 2026-12-21)
+      c.clock.overlap_removal_steps = h5::attr_int(g.id(), "overlap_removal_steps");
+      c.clock.overlap_energy_per_particle = h5::attr_double(g.id(), "overlap_energy_per_particle");
+    }
   }
   set_pair_ranges(s);
   return c;

@@ -64,7 +64,7 @@ void impose_shear_profile(State& s, double gamma_dot) {
   s.gamma_dot = gamma_dot;
 }
 
-State prepare_state(const Parameters& p, const Derived& d, double T0, long long& steps) {
+State prepare_state(const Parameters& p, const Derived& d, double T0, long long& steps, OverlapRemoval* removal) {
   std::unique_ptr<gsl_rng, decltype(&gsl_rng_free)> rng(gsl_rng_alloc(gsl_rng_mt19937), &gsl_rng_free);
   gsl_rng_set(rng.get(), static_cast<unsigned long>(p.seed));
   State s;
@@ -78,7 +78,9 @@ State prepare_state(const Parameters& p, const Derived& d, double T0, long long&
     s.y(k) = (gsl_rng_uniform(rng.get()) - 0.5) * d.L;
   }
   build_neighbour_list(s);
-  steps = remove_overlaps(s).iterations;
+  const OverlapRemoval relaxed = remove_overlaps(s);
+  if (removal) *removal = relaxed;
+  steps = relaxed.iterations;
 
   // Unsheared elastic MD (ζ = 0, γ̇ = 0) for 100 time units, then back to exactly T0.
   draw_velocities(s, rng.get(), T0);

@@ -10,6 +10,8 @@
 
 namespace jamflow::sim {
 
+struct OverlapRemoval;
+
 /// The initial temperature "auto": the kinetic-theory estimate of the sheared steady state,
 /// T = T_K*(φ') m γ̇² s0² / (1 − e²) (eq. TK) with φ' = min(φ, 0.65) (T_K* diverges at
 /// φ_η = 0.71), capped at 1e-3 k σ0² (and used as is when e = 1, where no steady state exists).
@@ -20,8 +22,10 @@ double mean_free_path_scale(const Parameters& p, const Derived& d);
 
 /// Random, overlap-relaxed, elastically equilibrated state at temperature T0 with the shear
 /// profile imposed and γ̇ set; forces not yet computed. `steps` counts the integration steps
-/// spent (for the throughput figure).
-State prepare_state(const Parameters& p, const Derived& d, double T0, long long& steps);
+/// spent (for the throughput figure); `removal`, when given, receives what the overlap removal
+/// reached.
+State prepare_state(const Parameters& p, const Derived& d, double T0, long long& steps,
+                    OverlapRemoval* removal = nullptr);
 
 /// Continuation protocol: the final state of a predecessor's result.h5, rescaled affinely to
 /// this run's box and shear rate (peculiar velocities kept).

@@ -8,6 +8,7 @@
 #include "sim/checkpoint.hpp"
 #include "sim/failure_check.hpp"
 #include "sim/integrator.hpp"
+#include "sim/overlap_removal.hpp"
 #include "sim/preparation.hpp"
 #include "sim/result_file.hpp"
 #include "sim/run_internal.hpp"
@@ -60,7 +61,10 @@ RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* w
       c.state = continue_from(p, d, o.files.initial_state);
     } else {
       const double T0 = p.initial_temperature.value_or(auto_initial_temperature(p, d));
-      c.state = prepare_state(p, d, T0, c.clock.prep_steps);
+      OverlapRemoval removal;
+      c.state = prepare_state(p, d, T0, c.clock.prep_steps, &removal);
+      c.clock.overlap_removal_steps = removal.iterations;
+      c.clock.overlap_energy_per_particle = removal.energy_per_particle;
     }
     initial_forces(c.state, law, flags.collisions);
   }
@@ -113,6 +117,10 @@ RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* w
                         {"cpu_s", cpu},
                         {"particle_steps_per_s", wall > 0 ? static_cast<double>(steps) * p.N / wall : 0.0},
                         {"status", status}};
+    if (clock.overlap_removal_steps >= 0)
+      j["preparation"] = {{"overlap_removal_steps", clock.overlap_removal_steps},
+                          {"elastic_energy_per_particle", clock.overlap_energy_per_particle},
+                          {"overlaps_removed", clock.overlap_energy_per_particle < energy_per_particle_goal}};
     return j;
   };
 

@@ -14,6 +14,11 @@ struct RunClock {
   double wall_before = 0;       ///< wall seconds spent in earlier sessions (resumed runs)
   double cpu_before = 0;        ///< CPU seconds spent in earlier sessions (run_cpu_seconds)
   long long steps_before = 0;   ///< integration steps done in earlier sessions
+  /// What the preparation's overlap removal reached (the summary's "preparation"): its force
+  /// evaluations (−1: not known — a continuation run, or a checkpoint older than the record)
+  /// and the elastic energy per particle it left.
+  long long overlap_removal_steps = -1;
+  double overlap_energy_per_particle = 0;
 };
 
 }  // namespace jamflow::sim

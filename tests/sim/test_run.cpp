@@ -251,6 +251,25 @@ TEST(Result, FinalStateStartsAContinuationRun) {
   const RunOutcome r = run(small_run({{"phi", 0.81}, {"predecessor", "abc"}}), ob);
   EXPECT_EQ(r.status, RunStatus::done);
   EXPECT_EQ(r.summary["parameters"]["predecessor"], "abc");
+  EXPECT_FALSE(r.summary.contains("preparation"));  // it started from a state, not a preparation
+}
+
+// The summary says what the preparation's overlap removal reached (the restart tests above
+// compare whole summaries, so a resumed run reports its first session's preparation).
+TEST(Result, SummaryReportsWhatTheOverlapRemovalReached) {
+  const RunOutcome below = run(small_run());
+  ASSERT_TRUE(below.summary.contains("preparation"));
+  const auto& b = below.summary["preparation"];
+  EXPECT_TRUE(b["overlaps_removed"].get<bool>());
+  EXPECT_LT(b["elastic_energy_per_particle"].get<double>(), 1e-10);
+  EXPECT_GT(b["overlap_removal_steps"].get<long long>(), 0);  // random placement overlaps
+  EXPECT_LE(b["overlap_removal_steps"].get<long long>(), 1500);
+  // Above jamming (φ = 0.90) overlaps remain: of order (φ − φ_J)² per particle, ~1e-4.
+  const RunOutcome above = run(small_run({{"phi", 0.90}, {"strain_equil", 0.1}, {"strain_sample", 0.1}}));
+  const auto& a = above.summary["preparation"];
+  EXPECT_FALSE(a["overlaps_removed"].get<bool>());
+  EXPECT_GT(a["elastic_energy_per_particle"].get<double>(), 1e-6);
+  EXPECT_LT(a["elastic_energy_per_particle"].get<double>(), 1e-2);
 }
 
 // A non-finite value inside a run (here planted in the start state of a continuation run) ends
