@@ -37,6 +37,17 @@ double worst_overlap(const State& s) {
   return worst;
 }
 
+/// Two disks of diameter 1 in a box of side 10 at (x0, y) and (x1, y), with their list.
+State two_disks(double x0, double x1, double y) {
+  State s;
+  s.resize(2);
+  s.L = 10;
+  s.diameter = {1.0, 1.0};
+  s.set_positions({x0, x1}, {y, y});
+  build_neighbour_list(s);
+  return s;
+}
+
 }  // namespace
 
 TEST(OverlapRemoval, BelowJammingTheOverlapsVanishInAFewHundredForceEvaluations) {
@@ -102,12 +113,7 @@ TEST(OverlapRemoval, TwoDisksArePushedApartAlongTheirLineAndNoFurther) {
   // Disks of diameter 1 at distance 0.5 (overlap half a diameter): equal and opposite forces,
   // so they separate along x about their fixed centre to a distance 1 (to the energy goal:
   // (1 − r)²/2 < 2 · 1e-10, so 1 − r < 2e-5); disks already apart cost no force evaluation.
-  State s;
-  s.resize(2);
-  s.L = 10;
-  s.diameter = {1.0, 1.0};
-  s.set_positions({4.75, 5.25}, {0.5, 0.5});
-  build_neighbour_list(s);
+  State s = two_disks(4.75, 5.25, 0.5);
   const OverlapRemoval r = remove_overlaps(s);
   EXPECT_TRUE(r.converged);
   const double cx = 0.5 * (s.x(0) + s.x(1)), r01 = std::abs(s.x(1) - s.x(0));
@@ -118,12 +124,7 @@ TEST(OverlapRemoval, TwoDisksArePushedApartAlongTheirLineAndNoFurther) {
   EXPECT_LT(r01, 1 + 0.05);  // not flung apart: FIRE's inertia is damped at the minimum
   EXPECT_GT(r.iterations, 0);
 
-  State apart;
-  apart.resize(2);
-  apart.L = 10;
-  apart.diameter = {1.0, 1.0};
-  apart.set_positions({2.0, 6.0}, {0.0, 0.0});
-  build_neighbour_list(apart);
+  State apart = two_disks(2.0, 6.0, 0.0);
   const OverlapRemoval none = remove_overlaps(apart);
   EXPECT_EQ(none.iterations, 0);
   EXPECT_EQ(none.energy_per_particle, 0.0);
