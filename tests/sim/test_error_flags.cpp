@@ -53,8 +53,8 @@ TEST(ErrorFlags, AdaptiveStopNeverStopsOnASeriesOfAFewCorrelationTimes) {
 // Where the correlations are short (bidisperse phi = 0.80: tau_int of a strain ~0.25, so 64 of
 // them within strain 16) the stop fires before strain_max with every headline error at or below the target (the
 // prefix average may pass while the full series' own error is a little above it: bound 1.3x).
-// Measured: stopped at strain 13.48 of 40 (revision 4: 16.48), errors 1.9 % (T) … 2.7 % (Z)
-// against 3 %.
+// Measured: stopped at strain 9.49 of 40 (revision 5: 13.48, revision 4: 16.48 — each a new
+// preparation or rule), errors 1.6 % (P*) … 2.7 % (Z) against 3 %.
 TEST(ErrorFlags, AdaptiveStopFiresWhereCorrelationsAreShort) {
   const nlohmann::json s = run(parameters_from_json({{"N", 256}, {"phi", 0.80}, {"e", 0.9}, {"dispersity", "bi"},
                                                      {"strain_equil", 1}, {"strain_sample", 0.5}, {"strain_max", 40},
