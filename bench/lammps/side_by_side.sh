@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # jamflow and LAMMPS on the same sheared state, one right after the other (issue 3, "Speed").
-# bench_engine prepares the case, shears it 2000 steps, writes it as a LAMMPS data file and
+# bench_engine prepares the case, shears it to strain 2 (--pre-strain), writes it as a LAMMPS data file and
 # times its own sheared steps (1 thread, and 2 with THREADS=1,2); then LAMMPS shears the same
 # state (1 rank, and 2 MPI ranks with RANKS="1 2") at each skin of SKINS. Measurement only:
 # LAMMPS (Debian's `lammps` package, binary lmp) is not a dependency of jamflow.
