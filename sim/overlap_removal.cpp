@@ -66,10 +66,7 @@ OverlapRemoval remove_overlaps(State& s) {
     if (it % check_every == 0) {
       const double e = elastic_energy(s) / s.N;
       out.energy_per_particle = e;
-      if (e < energy_per_particle_goal) {
-        out.converged = true;
-        break;
-      }
+      if (out.converged()) break;
       stalled = e > progress * best ? stalled + 1 : 0;
       if (stalled >= stalled_checks) break;
       best = std::min(best, e);

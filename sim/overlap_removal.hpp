@@ -10,15 +10,16 @@ namespace jamflow::sim {
 /// The elastic energy Σ_contacts (σ_ij − r_ij)²/2 of the state (k = 1), over the list's pairs.
 double elastic_energy(const State& s);
 
-struct OverlapRemoval {
-  long long iterations = 0;  ///< force evaluations spent (each counts as a step)
-  double energy_per_particle = 0;  ///< elastic energy per particle at the end
-  bool converged = false;    ///< below energy_per_particle_goal (false: stalled, or the cap)
-};
-
 /// Elastic energy per particle below which overlaps count as removed (overlaps ~1e-5 σ, far
 /// below the thermal ones of the elastic equilibration that follows).
 inline constexpr double energy_per_particle_goal = 1e-10;
+
+struct OverlapRemoval {
+  long long iterations = 0;        ///< force evaluations spent (each counts as a step)
+  double energy_per_particle = 0;  ///< elastic energy per particle at the end
+  /// Below the goal (false: it stalled above jamming, or reached the cap).
+  bool converged() const { return energy_per_particle < energy_per_particle_goal; }
+};
 /// No run spends more force evaluations than this on it.
 inline constexpr long long overlap_removal_cap = 20000;
 

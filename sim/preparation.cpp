@@ -13,7 +13,6 @@
 #include "sim/lees_edwards_box.hpp"
 #include "sim/neighbour_list.hpp"
 #include "sim/overlap_removal.hpp"
-#include "sim/pair_forces.hpp"
 #include "sim/result_file.hpp"
 
 namespace jamflow::sim {

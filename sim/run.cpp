@@ -117,10 +117,12 @@ RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* w
                         {"cpu_s", cpu},
                         {"particle_steps_per_s", wall > 0 ? static_cast<double>(steps) * p.N / wall : 0.0},
                         {"status", status}};
-    if (clock.overlap_removal_steps >= 0)
-      j["preparation"] = {{"overlap_removal_steps", clock.overlap_removal_steps},
-                          {"elastic_energy_per_particle", clock.overlap_energy_per_particle},
-                          {"overlaps_removed", clock.overlap_energy_per_particle < energy_per_particle_goal}};
+    if (clock.overlap_removal_steps >= 0) {
+      const OverlapRemoval removal{clock.overlap_removal_steps, clock.overlap_energy_per_particle};
+      j["preparation"] = {{"overlap_removal_steps", removal.iterations},
+                          {"elastic_energy_per_particle", removal.energy_per_particle},
+                          {"overlaps_removed", removal.converged()}};
+    }
     return j;
   };
 

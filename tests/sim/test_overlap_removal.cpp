@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <vector>
 
 #include "random_state.hpp"
 #include "sim/contact_law.hpp"
@@ -26,14 +27,25 @@ State relaxed_start(int N, double phi, unsigned long seed) {
   return s;
 }
 
-/// Largest overlap (σ_ij − r_ij)/σ_ij over every pair, by brute force over all images.
-double worst_overlap(const State& s) {
-  double worst = 0;
+struct Overlap {
+  double depth, sigma;  ///< σ_ij − r_ij and σ_ij
+};
+
+/// Every overlapping pair, by brute force over all images (independent of the list).
+std::vector<Overlap> overlaps(const State& s) {
+  std::vector<Overlap> out;
   for (auto [i, j] : brute_force_pairs(s, 0.0)) {
     const PairVector r = nearest_image(s.x(i), s.y(i), s.x(j), s.y(j), s.L, 1 / s.L, s.offset);
     const double sigma = 0.5 * (s.diameter[i] + s.diameter[j]);
-    worst = std::max(worst, (sigma - std::hypot(r.dx, r.dy)) / sigma);
+    out.push_back({sigma - std::hypot(r.dx, r.dy), sigma});
   }
+  return out;
+}
+
+/// Largest overlap (σ_ij − r_ij)/σ_ij over every pair.
+double worst_overlap(const State& s) {
+  double worst = 0;
+  for (const Overlap& o : overlaps(s)) worst = std::max(worst, o.depth / o.sigma);
   return worst;
 }
 
@@ -57,7 +69,7 @@ TEST(OverlapRemoval, BelowJammingTheOverlapsVanishInAFewHundredForceEvaluations)
   State s = relaxed_start(1024, 0.80, 3);
   ASSERT_GT(worst_overlap(s), 0.5);  // the start really overlaps
   const OverlapRemoval r = remove_overlaps(s);
-  EXPECT_TRUE(r.converged);
+  EXPECT_TRUE(r.converged());
   EXPECT_LT(r.energy_per_particle, energy_per_particle_goal);
   EXPECT_LE(r.iterations, 1500);
   // Energy per particle 1e-10 bounds every overlap by sqrt(2 N 1e-10) ≈ 4.5e-4 σ (one pair
@@ -71,17 +83,15 @@ TEST(OverlapRemoval, AboveJammingItEndsAtAnEnergyMinimum) {
   // equilibrium: the net force on a disk is small against the contact forces it sums.
   State s = relaxed_start(512, 0.90, 5);
   const OverlapRemoval r = remove_overlaps(s);
-  EXPECT_FALSE(r.converged);
+  EXPECT_FALSE(r.converged());
   EXPECT_LT(r.iterations, overlap_removal_cap);  // it stops on its own (no progress), not at the cap
   EXPECT_GT(r.energy_per_particle, 1e-6);
   compute_pair_forces(s, SpringDashpot{0.0}, false, false);
   double net2 = 0, contact = 0;
-  long long contacts = 0;
   for (int k = 0; k < s.N; ++k) net2 += s.fx[k] * s.fx[k] + s.fy[k] * s.fy[k];
-  for (auto [i, j] : brute_force_pairs(s, 0.0)) {
-    const PairVector d = nearest_image(s.x(i), s.y(i), s.x(j), s.y(j), s.L, 1 / s.L, s.offset);
-    contact += 0.5 * (s.diameter[i] + s.diameter[j]) - std::hypot(d.dx, d.dy), ++contacts;
-  }
+  const std::vector<Overlap> touching = overlaps(s);
+  for (const Overlap& o : touching) contact += o.depth;  // k = 1: the force is the overlap
+  const long long contacts = static_cast<long long>(touching.size());
   ASSERT_GT(contacts, s.N);  // jammed: more than one contact per disk (isostatic: ~2)
   const double rms_net = std::sqrt(net2 / s.N), mean_contact = contact / static_cast<double>(contacts);
   EXPECT_LT(rms_net, 0.01 * mean_contact) << "rms net force " << rms_net << ", mean contact force " << mean_contact;
@@ -115,7 +125,7 @@ TEST(OverlapRemoval, TwoDisksArePushedApartAlongTheirLineAndNoFurther) {
   // (1 − r)²/2 < 2 · 1e-10, so 1 − r < 2e-5); disks already apart cost no force evaluation.
   State s = two_disks(4.75, 5.25, 0.5);
   const OverlapRemoval r = remove_overlaps(s);
-  EXPECT_TRUE(r.converged);
+  EXPECT_TRUE(r.converged());
   const double cx = 0.5 * (s.x(0) + s.x(1)), r01 = std::abs(s.x(1) - s.x(0));
   EXPECT_NEAR(cx, 5.0, 1e-12);
   EXPECT_NEAR(s.y(0), 0.5, 1e-12);
