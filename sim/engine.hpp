@@ -95,7 +95,11 @@ Derived derive(const Parameters& p);
 /// Revision 6: overlap removal by FIRE instead of gradient descent (overlap_removal.hpp):
 /// 300–1100 force evaluations instead of 10 000–17 000 below jamming, lower energies above
 /// it; every prepared state, so every result, changes.
-inline constexpr int engine_revision = 6;
+/// Revision 7: threaded runs sum each particle's force on the thread that owns it, in the
+/// serial order (pair_forces_owned): a run on T > 1 threads now follows the one-thread
+/// trajectory bit for bit (its virial sums equal to round-off), where before its force sums
+/// were cut into per-thread chunks; one-thread runs keep revision 6's bits.
+inline constexpr int engine_revision = 7;
 
 /// Engine version recorded in every run (outside the run's hash); a different value marks a
 /// run "stale". It names the revision, not the git commit, so unrelated commits keep runs.

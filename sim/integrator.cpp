@@ -17,35 +17,6 @@
 namespace jamflow::sim {
 namespace {
 
-/// add_thread_buffers (pair_forces.hpp) for a split evaluation (pair_forces_chunk with buffers): only the shared
-/// particles have anything in the buffers.
-void add_shared(State& s, int chunks, int begin, int end) {
-  const std::size_t n = static_cast<std::size_t>(s.N);
-  const std::vector<std::int32_t>& shared = s.list.shared;
-  const auto first = std::lower_bound(shared.begin(), shared.end(), begin);
-  const auto last = std::lower_bound(first, shared.end(), end);
-  for (auto it = first; it != last; ++it) {
-    const std::size_t k = static_cast<std::size_t>(*it);
-    for (int c = 1; c < chunks; ++c) {
-      double& bx = s.thread_fx[(c - 1) * n + k];
-      double& by = s.thread_fy[(c - 1) * n + k];
-      s.fx[k] += bx;
-      s.fy[k] += by;
-      bx = 0;
-      by = 0;
-    }
-  }
-}
-
-/// Split evaluations for up to 254 chunks (the owner byte); beyond, every chunk > 0 writes
-/// its whole force into its buffer.
-bool split_forces(int chunks) { return chunks > 1 && chunks <= 254; }
-
-void add_chunk_forces(State& s, int chunks, int begin, int end) {
-  if (split_forces(chunks)) add_shared(s, chunks, begin, end);
-  else add_thread_buffers(s, chunks, begin, end);
-}
-
 /// Half kick and drift of particles [begin, end), after the last step's pending half kick
 /// with h_prev when h_prev != 0 (two adds, as two separate kicks do: the same bits). Returns
 /// the largest squared non-affine displacement since the build. Also zeroes the forces just
@@ -96,9 +67,8 @@ JAMFLOW_KICK_CLONES double kick_drift(State& s, double h_prev, double dt, int be
   return drift2;
 }
 
-/// Second half kick (h = Δt/2) of particles [begin, end), after adding the force buffers.
-JAMFLOW_KICK_CLONES void reduce_kick(State& s, double h, int chunks, int begin, int end) {
-  add_chunk_forces(s, chunks, begin, end);
+/// Second half kick (h = Δt/2) of particles [begin, end).
+JAMFLOW_KICK_CLONES void end_kick(State& s, double h, int begin, int end) {
   double* __restrict vx = s.vx.data();
   double* __restrict vy = s.vy.data();
   const double* __restrict fx = s.fx.data();
@@ -136,34 +106,32 @@ void commit(State& s, const BoxStep& b) {
 }
 
 /// The pending half kick's h for the next kick_drift (0: none), consumed.
-double take_pending(State& s, int chunks) {
-  if (s.kick_pending && s.pending_chunks != chunks) complete_kick(s);  // the thread count changed
+double take_pending(State& s) {
   if (!s.kick_pending) return 0;
   s.kick_pending = false;
   return s.pending_half_dt;
 }
 
-void leave_pending(State& s, double dt, int chunks) {
+void leave_pending(State& s, double dt) {
   s.kick_pending = true;
-  s.pending_chunks = chunks;
   s.pending_half_dt = 0.5 * dt;
 }
 
 PairSums serial_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track, StepEnd end,
                      EndChecks* checks) {
   const int n = s.N;
-  const BoxStep b = box_step(s, dt, kick_drift(s, take_pending(s, 1), dt, 0, n));
+  const BoxStep b = box_step(s, dt, kick_drift(s, take_pending(s), dt, 0, n));
   commit(s, b);
   if (b.rebuild) {
     BuildScratch scratch;
     build_neighbour_list_in_team(s, scratch);
   }
   if (track) s.list.begin_tracked_evaluation();
-  const PairSums sums = pair_forces_chunk(s, pair_step(s, law.zeta, virial, track), 0, 1, s.fx.data(), s.fy.data());
+  const PairSums sums = pair_forces_all(s, pair_step(s, law.zeta, virial, track));
   if (end == StepEnd::kick_pending) {
-    leave_pending(s, dt, 1);
+    leave_pending(s, dt);
   } else {
-    reduce_kick(s, 0.5 * dt, 1, 0, n);
+    end_kick(s, 0.5 * dt, 0, n);
     if (checks) {
       checks->non_finite = non_finite_carry(s, 0, n) != 0;
       if (checks->kinetics) add_peculiar_sums(s, 0, n, checks->peculiar);
@@ -176,41 +144,33 @@ PairSums serial_step(State& s, const SpringDashpot& law, double dt, bool virial,
 
 PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track, StepEnd end,
                               EndChecks* checks) {
-  const int n = s.N, chunks = std::max(1, s.threads);
+  const int n = s.N, threads = std::max(1, s.threads);
   if (end == StepEnd::kick_pending) checks = nullptr;  // (documented: checks need the end velocities)
   if (checks) checks->peculiar = {}, checks->non_finite = false;
-  if (chunks == 1) return serial_step(s, law, dt, virial, track, end, checks);
-  // One parallel region per step; chunk c of the particles and of the list is always chunk c
-  // (whatever thread runs it). Chunk 0 adds into fx, fy; chunk c > 0 too for the particles
-  // only its pairs touch, and into buffer c for those shared with other chunks (a few per
-  // cent, along the cuts of the list), added in chunk order: the result is bit-identical for
-  // a given thread count, and no pass over N-sized buffers is needed. The drift maximum is
-  // exact in any order, and the list built by the team is the serial one.
-  const bool split = split_forces(chunks);
-  if (split && !force_owners_current(s, chunks)) {  // a list built outside a step, or another count
-    complete_kick(s);  // with the owners its buffers were filled with
-    assign_force_owners(s, chunks);
-  }
-  const double h_prev = take_pending(s, chunks);
-  reserve_thread_buffers(s, chunks);  // keeps the buffers of a pending kick (same size)
-  std::vector<double> drift(chunks, 0.0);
-  std::vector<PairSums> part(chunks);
-  std::vector<std::uint64_t> carry(checks ? chunks : 0, 0);  // (no allocation on plain steps)
+  if (threads == 1) return serial_step(s, law, dt, virial, track, end, checks);
+  // One parallel region per step. Owner computes: thread t kicks, drifts and sums the forces of
+  // its own particles [N t/T, N (t+1)/T) only (pair_forces_owned), each particle's force in the
+  // serial loop's order, so the trajectory is that of one thread, bit for bit; only the pair
+  // sums (virial) are added thread by thread. No thread writes another's particles' forces, so
+  // there are no force buffers to add. The list built by the team is the serial one.
+  if (!thread_pairs_current(s, threads)) assign_thread_pairs(s, threads);  // a list built outside a step
+  const double h_prev = take_pending(s);
+  std::vector<double> drift(threads, 0.0);
+  std::vector<PairSums> part(threads);
+  std::vector<std::uint64_t> carry(checks ? threads : 0, 0);  // (no allocation on plain steps)
   bool committed = false;
   BoxStep taken{};
   BuildScratch scratch;  // shared by the team when the list is rebuilt
-#pragma omp parallel num_threads(chunks)
+#pragma omp parallel num_threads(threads)
   {
 #pragma omp for schedule(static, 1)
-    for (int c = 0; c < chunks; ++c) {
-      const int begin = n * c / chunks, stop = n * (c + 1) / chunks;
-      if (h_prev != 0) add_chunk_forces(s, chunks, begin, stop);
-      drift[c] = kick_drift(s, h_prev, dt, begin, stop);
-    }
-    // Barriers cost microseconds on these VMs, so a plain step has two: after the drift and
-    // the region's end (or three when the velocities are wanted). Every thread takes the box
-    // update itself; only a rebuild, or the contact stamps' wrap, changes the shared state
-    // inside the region, behind a barrier of its own.
+    for (int t = 0; t < threads; ++t)
+      drift[t] = kick_drift(s, h_prev, dt, particles_begin(n, t, threads), particles_begin(n, t + 1, threads));
+    // Barriers cost microseconds on these VMs, so a plain step has one, after the drift (the
+    // pairs read every thread's positions), and the region's end (two on steps that end with
+    // their velocities). Every thread takes the box update
+    // itself; only a rebuild, or the contact stamps' wrap, changes the shared state inside the
+    // region, behind a barrier of its own.
     const BoxStep b = box_step(s, dt, *std::max_element(drift.begin(), drift.end()));
     const bool change = b.rebuild || (track && s.list.contact_stamp == 255);
 #pragma omp master
@@ -227,7 +187,7 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
         build_neighbour_list_in_team(s, scratch);
 #pragma omp single
         {
-          if (split) assign_force_owners(s, chunks);
+          assign_thread_pairs(s, threads);
           if (track) s.list.begin_tracked_evaluation();
         }
       }
@@ -237,31 +197,25 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
         change ? pair_step(s, law.zeta, virial, track)
                : pair_step(s, b.offset, b.wraps, static_cast<std::uint8_t>(s.list.contact_stamp + (track ? 1 : 0)),
                            law.zeta, virial, track);
-    const std::size_t N = static_cast<std::size_t>(n);
-    auto pairs = [&](int c) {
-      double* bx = c == 0 ? nullptr : s.thread_fx.data() + (c - 1) * N;
-      double* by = c == 0 ? nullptr : s.thread_fy.data() + (c - 1) * N;
-      if (c == 0) part[c] = pair_forces_chunk(s, ps, c, chunks, s.fx.data(), s.fy.data());
-      else if (split) part[c] = pair_forces_chunk(s, ps, c, chunks, s.fx.data(), s.fy.data(), bx, by);
-      else part[c] = pair_forces_chunk(s, ps, c, chunks, bx, by);
-    };
     if (end == StepEnd::kick_pending) {
 #pragma omp for schedule(static, 1) nowait
-      for (int c = 0; c < chunks; ++c) pairs(c);
+      for (int t = 0; t < threads; ++t) part[t] = pair_forces_owned(s, ps, t, threads);
     } else {
+      // (the barrier: other threads' pairs read these velocities for their dashpots)
 #pragma omp for schedule(static, 1)
-      for (int c = 0; c < chunks; ++c) pairs(c);
+      for (int t = 0; t < threads; ++t) part[t] = pair_forces_owned(s, ps, t, threads);
       if (!checks) {
 #pragma omp for schedule(static, 1) nowait
-        for (int c = 0; c < chunks; ++c) reduce_kick(s, 0.5 * dt, chunks, n * c / chunks, n * (c + 1) / chunks);
+        for (int t = 0; t < threads; ++t)
+          end_kick(s, 0.5 * dt, particles_begin(n, t, threads), particles_begin(n, t + 1, threads));
       } else {
-        // Each chunk checked by the thread that kicked it; the peculiar sums handed from chunk
-        // to chunk in order (one accumulator: the bits of one loop, as the sampler's).
+        // Each thread checks the particles it just kicked; the peculiar sums handed from
+        // thread to thread in order (one accumulator: the bits of one loop, as the sampler's).
 #pragma omp for schedule(static, 1) ordered nowait
-        for (int c = 0; c < chunks; ++c) {
-          const int begin = n * c / chunks, stop = n * (c + 1) / chunks;
-          reduce_kick(s, 0.5 * dt, chunks, begin, stop);
-          carry[c] = non_finite_carry(s, begin, stop);
+        for (int t = 0; t < threads; ++t) {
+          const int begin = particles_begin(n, t, threads), stop = particles_begin(n, t + 1, threads);
+          end_kick(s, 0.5 * dt, begin, stop);
+          carry[t] = non_finite_carry(s, begin, stop);
 #pragma omp ordered
           if (checks->kinetics) add_peculiar_sums(s, begin, stop, checks->peculiar);
         }
@@ -274,16 +228,16 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
     commit(s, taken);
     if (track) s.list.begin_tracked_evaluation();  // the stamp was below 255: just the next one
   }
-  if (end == StepEnd::kick_pending) leave_pending(s, dt, chunks);
+  if (end == StepEnd::kick_pending) leave_pending(s, dt);
   PairSums sums = part[0];
-  for (int c = 1; c < chunks; ++c) sums.add(part[c]);
+  for (int t = 1; t < threads; ++t) sums.add(part[t]);
   return sums;
 }
 
 void complete_kick(State& s) {
   if (!s.kick_pending) return;
   s.kick_pending = false;
-  reduce_kick(s, s.pending_half_dt, s.pending_chunks, 0, s.N);
+  end_kick(s, s.pending_half_dt, 0, s.N);
 }
 
 PairSums initial_forces(State& s, const SpringDashpot& law, bool track) {

@@ -1,5 +1,5 @@
 // Forces over the list: the dispatch to the pair loop of sim/pair_loop.hpp (baseline or AVX
-// build of the same code), positions packing, and the threaded public entry point.
+// build of the same code), the threads' pair ranges (owner computes) and the public entry point.
 
 #include "sim/pair_forces.hpp"
 
@@ -16,9 +16,19 @@
 namespace jamflow::sim {
 #ifdef JAMFLOW_AVX_CLONES
 namespace pair_loop_avx {
-PairSums chunk_of_list(State& s, const PairStep& ps, int c, int chunks, double* fx, double* fy, double* bx, double* by);
+PairSums list_pairs(State& s, const PairStep& ps, std::size_t begin, std::size_t end, OwnedRange owned);
 }
 #endif
+
+namespace {
+PairSums dispatch(State& s, const PairStep& ps, std::size_t begin, std::size_t end, OwnedRange owned) {
+#ifdef JAMFLOW_AVX_CLONES
+  static const bool avx = __builtin_cpu_supports("avx");
+  if (avx) return pair_loop_avx::list_pairs(s, ps, begin, end, owned);
+#endif
+  return pair_loop_base::list_pairs(s, ps, begin, end, owned);
+}
+}  // namespace
 
 PairStep pair_step(const State& s, double offset, long long wraps, std::uint8_t stamp, double zeta, bool virial,
                    bool track) {
@@ -29,60 +39,48 @@ PairStep pair_step(const State& s, double zeta, bool virial, bool track) {
   return pair_step(s, s.offset, s.list.offset_wraps, s.list.contact_stamp, zeta, virial, track);
 }
 
-PairSums pair_forces_chunk(State& s, const PairStep& ps, int c, int chunks, double* fx, double* fy, double* bx,
-                           double* by) {
-#ifdef JAMFLOW_AVX_CLONES
-  static const bool avx = __builtin_cpu_supports("avx");
-  if (avx) return pair_loop_avx::chunk_of_list(s, ps, c, chunks, fx, fy, bx, by);
-#endif
-  return pair_loop_base::chunk_of_list(s, ps, c, chunks, fx, fy, bx, by);
+PairSums pair_forces_all(State& s, const PairStep& ps) { return dispatch(s, ps, 0, s.list.interior, {}); }
+
+PairSums pair_forces_owned(State& s, const PairStep& ps, int t, int threads) {
+  const NeighbourList& list = s.list;
+  const int lo = particles_begin(s.N, t, threads), hi = particles_begin(s.N, t + 1, threads);
+  if (hi == lo) return {};  // (more threads than particles)
+  const OwnedRange owned{static_cast<std::uint32_t>(lo), static_cast<std::uint32_t>(hi - lo)};
+  return dispatch(s, ps, list.incoming[t], list.own[t + 1], owned);
 }
 
-bool force_owners_current(const State& s, int chunks) {
-  return s.list.owner_chunks == chunks && s.list.owner_build == s.list.builds &&
-         s.list.force_owner.size() == static_cast<std::size_t>(s.N);
+bool thread_pairs_current(const State& s, int threads) {
+  return s.list.ranges_threads == threads && s.list.ranges_build == s.list.builds &&
+         s.list.own.size() == static_cast<std::size_t>(threads) + 1;
 }
 
-void assign_force_owners(State& s, int chunks) {
+void assign_thread_pairs(State& s, int threads) {
   NeighbourList& list = s.list;
-  list.force_owner.assign(s.N, no_owner);
-  auto mark = [&](std::int32_t p, std::uint8_t c) {
-    std::uint8_t& o = list.force_owner[p];
-    o = o == no_owner || o == c ? c : shared_owner;
+  const std::size_t interior = list.interior;
+  // The interior segment is sorted by i (builds scan i in order), and j > i there.
+  list.own.assign(threads + 1, interior);
+  for (int t = 0; t <= threads; ++t) {
+    const std::int32_t lo = particles_begin(s.N, t, threads);
+    list.own[t] = static_cast<std::size_t>(std::lower_bound(list.i.begin(), list.i.begin() + interior, lo) - list.i.begin());
+  }
+  list.incoming.assign(list.own.begin(), list.own.end() - 1);
+  // The thread of each pair's j, where it is a later one than i's: that thread must start there.
+  auto thread_of = [&](std::int32_t p) {
+    int u = static_cast<int>(static_cast<long long>(p) * threads / s.N);
+    while (u + 1 < threads && particles_begin(s.N, u + 1, threads) <= p) ++u;
+    while (u > 0 && particles_begin(s.N, u, threads) > p) --u;
+    return u;
   };
-  for (int c = 0; c < chunks; ++c) {
-    const auto owner = static_cast<std::uint8_t>(c);
-    const PairChunk r = pair_chunk(list, c, chunks);
-    for (std::size_t k = r.begin; k < r.end; ++k) mark(list.i[k], owner), mark(list.j[k], owner);
-    for (std::size_t k = r.image_begin; k < r.image_end; ++k) mark(list.i[k], owner), mark(list.j[k], owner);
+  for (int t = 0; t + 1 < threads; ++t) {
+    const std::int32_t hi = particles_begin(s.N, t + 1, threads);
+    for (std::size_t k = list.own[t]; k < list.own[t + 1]; ++k)
+      if (list.j[k] >= hi) {
+        const int u = thread_of(list.j[k]);
+        list.incoming[u] = std::min(list.incoming[u], k);
+      }
   }
-  list.shared.clear();
-  for (int p = 0; p < s.N; ++p)
-    if (list.force_owner[p] == shared_owner) list.shared.push_back(p);
-  list.owner_chunks = chunks;
-  list.owner_build = list.builds;
-}
-
-void add_thread_buffers(State& s, int chunks, int begin, int end) {
-  const std::size_t n = static_cast<std::size_t>(s.N);
-  double* __restrict fx = s.fx.data();
-  double* __restrict fy = s.fy.data();
-  for (int c = 1; c < chunks; ++c) {
-    double* __restrict bx = s.thread_fx.data() + (c - 1) * n;
-    double* __restrict by = s.thread_fy.data() + (c - 1) * n;
-#pragma omp simd
-    for (int k = begin; k < end; ++k) {
-      fx[k] += bx[k];
-      fy[k] += by[k];
-      bx[k] = 0;
-      by[k] = 0;
-    }
-  }
-}
-
-void reserve_thread_buffers(State& s, int chunks) {
-  const std::size_t n = static_cast<std::size_t>(s.N) * static_cast<std::size_t>(std::max(0, chunks - 1));
-  if (s.thread_fx.size() != n) s.thread_fx.assign(n, 0.0), s.thread_fy.assign(n, 0.0);
+  list.ranges_threads = threads;
+  list.ranges_build = list.builds;
 }
 
 PairSums compute_pair_forces(State& s, const SpringDashpot& law, bool virial, bool track, PairPass pass) {
@@ -90,29 +88,28 @@ PairSums compute_pair_forces(State& s, const SpringDashpot& law, bool virial, bo
   if (track) s.list.begin_tracked_evaluation();
   PairStep ps = pair_step(s, law.zeta, virial, track);
   ps.pass = pass;
-  std::fill(s.fx.begin(), s.fx.end(), 0.0);
-  std::fill(s.fy.begin(), s.fy.end(), 0.0);
-  const int chunks = std::max(1, s.threads);
-  if (chunks == 1) return pair_forces_chunk(s, ps, 0, 1, s.fx.data(), s.fy.data());
-  // A fixed number of chunks (= threads): chunk 0 adds into s.fx, chunk c > 0 into its own
-  // buffer; the buffers are added in chunk order (bit-identical for a given thread count, and
-  // the same order as the integrator's step) and left zero.
-  reserve_thread_buffers(s, chunks);
-  const std::size_t n = static_cast<std::size_t>(s.N);
-  std::vector<PairSums> part(chunks);
-#pragma omp parallel num_threads(chunks)
+  const int threads = std::max(1, s.threads);
+  if (threads == 1) {
+    std::fill(s.fx.begin(), s.fx.end(), 0.0);
+    std::fill(s.fy.begin(), s.fy.end(), 0.0);
+    return pair_forces_all(s, ps);
+  }
+  if (!thread_pairs_current(s, threads)) assign_thread_pairs(s, threads);
+  // Each thread zeroes and fills only its own particles' forces: no buffers, no reduction, and
+  // the forces are the serial loop's bits.
+  std::vector<PairSums> part(threads);
+#pragma omp parallel num_threads(threads)
   {
 #pragma omp for schedule(static, 1)
-    for (int c = 0; c < chunks; ++c) {
-      double* bx = c == 0 ? s.fx.data() : s.thread_fx.data() + (c - 1) * n;
-      double* by = c == 0 ? s.fy.data() : s.thread_fy.data() + (c - 1) * n;
-      part[c] = pair_forces_chunk(s, ps, c, chunks, bx, by);
+    for (int t = 0; t < threads; ++t) {
+      const int lo = particles_begin(s.N, t, threads), hi = particles_begin(s.N, t + 1, threads);
+      std::fill(s.fx.begin() + lo, s.fx.begin() + hi, 0.0);
+      std::fill(s.fy.begin() + lo, s.fy.begin() + hi, 0.0);
+      part[t] = pair_forces_owned(s, ps, t, threads);
     }
-#pragma omp for schedule(static, 1)
-    for (int c = 0; c < chunks; ++c) add_thread_buffers(s, chunks, s.N * c / chunks, s.N * (c + 1) / chunks);
   }
   PairSums sums = part[0];
-  for (int c = 1; c < chunks; ++c) sums.add(part[c]);
+  for (int t = 1; t < threads; ++t) sums.add(part[t]);
   return sums;
 }
 

@@ -20,7 +20,7 @@ struct PairSums {
   double worst_overlap = 0;  ///< largest δ/σ_ij seen (failure detection)
   int worst_particle = -1;   ///< index (current order) of a particle of that pair
 
-  /// Adds the sums of a later chunk (fixed chunk order: bit-identical for a given count).
+  /// Adds the sums of a later thread (fixed order: bit-identical for a given thread count).
   void add(const PairSums& p) {
     virial_trace += p.virial_trace;
     virial_xy += p.virial_xy;
@@ -46,7 +46,7 @@ PairSums compute_pair_forces(State& s, const SpringDashpot& law, bool virial, bo
 
 // The pieces the integrator's single parallel region is made of (internal to sim/).
 
-/// What the chunks of one force evaluation share. Passed in rather than read from the state
+/// What the threads of one force evaluation share. Passed in rather than read from the state
 /// so that the threads of a step can take it before the step's box update is written back.
 struct PairStep {
   ImageTable images;  ///< the images at this step's offset (δ + wraps since the build × L)
@@ -63,39 +63,31 @@ PairStep pair_step(const State& s, double zeta, bool virial, bool track);
 PairStep pair_step(const State& s, double offset, long long wraps, std::uint8_t stamp, double zeta, bool virial,
                    bool track);
 
-/// Adds the forces of chunk c of `chunks` of the list (each segment cut into equal parts) into
-/// fx, fy, which the caller has zeroed. Reads s.xy, s.vx, s.vy. With buffers bx, by
-/// (split): only the particles that no other chunk touches go to fx, fy (s.fx, s.fy), the
-/// shared ones (list.shared) to bx, by. Either way chunk c's sum for each particle is formed
-/// alone from zero, so adding the chunks in order gives the same bits.
-PairSums pair_forces_chunk(State& s, const PairStep& ps, int c, int chunks, double* fx, double* fy,
-                           double* bx = nullptr, double* by = nullptr);
-
-/// The pairs of chunk c of `chunks`: each segment of the list (interior, then image pairs) cut
-/// into equal parts. The one cut the pair loop, the force owners and nothing else use.
-struct PairChunk {
-  std::size_t begin, end, image_begin, image_end;
+/// Whose forces an owner-computes evaluation adds (pair_forces_owned): particles [lo, lo + count).
+struct OwnedRange {
+  std::uint32_t lo = 0, count = 0;
+  bool has(std::size_t p) const { return static_cast<std::uint32_t>(p) - lo < count; }  // (wraps below lo)
 };
-inline PairChunk pair_chunk(const NeighbourList& list, int c, int chunks) {
-  const std::size_t n_in = list.interior, n_out = list.i.size() - n_in;
-  const auto k = static_cast<std::size_t>(c), m = static_cast<std::size_t>(chunks);
-  return {n_in * k / m, n_in * (k + 1) / m, n_in + n_out * k / m, n_in + n_out * (k + 1) / m};
+
+/// Thread t's particles of `threads`: [particles_begin(N, t, T), particles_begin(N, t + 1, T)).
+inline int particles_begin(int n, int t, int threads) {
+  return static_cast<int>(static_cast<long long>(n) * t / threads);
 }
 
-/// Adds the force buffers of chunks 1 … chunks−1 into fx, fy for particles [begin, end), in
-/// chunk order, and zeroes them for the next evaluation.
-void add_thread_buffers(State& s, int chunks, int begin, int end);
+/// Sets list.incoming and list.own for the current list and `threads` (one pass over the
+/// interior pairs; the threaded evaluations call it after each build).
+void assign_thread_pairs(State& s, int threads);
+/// True when they are those of the current list and thread count.
+bool thread_pairs_current(const State& s, int threads);
 
-inline constexpr std::uint8_t no_owner = 254, shared_owner = 255;
-
-/// Sets list.force_owner and list.shared for the current list cut into `chunks` (≤ 254) as
-/// pair_forces_chunk cuts it.
-void assign_force_owners(State& s, int chunks);
-/// True when they are those of the current list and chunk count.
-bool force_owners_current(const State& s, int chunks);
-
-/// Makes the per-thread force buffers of chunks 1 … chunks−1 (chunk 0 adds into s.fx) hold
-/// (chunks − 1) N zeros each; they are kept zero between force evaluations.
-void reserve_thread_buffers(State& s, int chunks);
+/// Thread t's part of a threaded evaluation (owner computes): the forces on its own particles
+/// only, into s.fx, s.fy (which the caller has zeroed for them), from every pair touching one
+/// of them — its interior pairs, the earlier ones whose j is its own (list.incoming), and the
+/// image pairs — in list order, so each particle's force is summed in the order and with the
+/// bits of the serial loop, whatever the thread count. A pair's virial, contact count, stamp
+/// and overlap are taken by the thread owning its i (once). Reads s.xy, s.vx, s.vy.
+PairSums pair_forces_owned(State& s, const PairStep& ps, int t, int threads);
+/// The serial evaluation: every pair into s.fx, s.fy.
+PairSums pair_forces_all(State& s, const PairStep& ps);
 
 }  // namespace jamflow::sim

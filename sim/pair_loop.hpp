@@ -1,7 +1,7 @@
 #pragma once
 // The pair loop itself, compiled twice: for baseline x86-64 (pair_forces.cpp) and with AVX's
 // three-operand encodings (pair_forces_avx.cpp, -mavx, no FMA: the same IEEE operations in the
-// same order, so the same bits; pair_forces_chunk picks one at run time). Included only there.
+// same order, so the same bits; pair_forces.cpp picks one at run time). Included only there.
 // Contacts are rare (~0.2 per particle at φ = 0.80 against ~3 list pairs per particle), so
 // the loop is mostly a distance test and a well-predicted branch: the hot path is two index
 // loads, one 16-byte load and subtraction of interleaved (x, y) per particle, the squared
@@ -23,15 +23,8 @@ namespace jamflow::sim::JAMFLOW_PAIR_LOOP_NS {
 /// may_alias: the storage is a std::vector<double>.
 typedef double v2d __attribute__((vector_size(16), may_alias));
 
-/// Where a split chunk's forces go: straight into fx, fy for the particles only this chunk's
-/// pairs touch (owner[p] == mine), into its own buffer bx, by for those others touch too.
-struct SplitTarget {
-  const std::uint8_t* owner;
-  std::uint8_t mine;
-  double *bx, *by;
-};
-
-/// Pairs [begin, end) of the list, forces added into fx, fy (or, Split, as `split` says).
+/// Pairs [begin, end) of the list, forces added into fx, fy (Owned: only those on `owned`
+/// particles, and only pairs whose i is owned counted in the sums and stamped).
 /// Shifted: the pairs see an image of j (code != own_image), displaced as ImageTable says.
 /// The pairs go in blocks, each in one of two ways (PairPass), as the previous block's share of
 /// contacts says: one pass with a branch on contact where contacts are rare, or, where they are
@@ -39,10 +32,10 @@ struct SplitTarget {
 /// mispredicted, two — the distance test of every pair writing the block offsets of the pairs
 /// in contact without a branch, then the contacts. Both do the same operations on the same
 /// pairs in the same order: the same bits.
-template <bool Virial, bool Track, bool Shifted, bool Split>
+template <bool Virial, bool Track, bool Shifted, bool Owned>
 void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, std::uint8_t stamp, const ImageTable& images,
                 PairPass pass, std::size_t begin, std::size_t end, double* __restrict fx, double* __restrict fy,
-                const SplitTarget& split, PairSums& sums) {
+                const OwnedRange& owned, PairSums& sums) {
   const char* __restrict xy = reinterpret_cast<const char*>(s.xy.data());
   const double* __restrict vx = s.vx.data();
   const double* __restrict vy = s.vy.data();
@@ -73,15 +66,16 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
     const double vn = dvx * nx + (vy[i] - vy[j]) * ny;
     const double overlap = sigma - dist;
     const double f = overlap - zeta * vn;  // eqs. elastic:force + dis:lin, k = 1
-    double *ti = fx, *tj = fx, *ui = fy, *uj = fy;  // (the buffers are other arrays than fx, fy)
-    if constexpr (Split) {
-      if (split.owner[i] != split.mine) ti = split.bx, ui = split.by;
-      if (split.owner[j] != split.mine) tj = split.bx, uj = split.by;
+    const bool own_i = !Owned || owned.has(i);
+    if (own_i) {
+      fx[i] += f * nx;
+      fy[i] += f * ny;
     }
-    ti[i] += f * nx;
-    ui[i] += f * ny;
-    tj[j] -= f * nx;
-    uj[j] -= f * ny;
+    if (!Owned || owned.has(j)) {
+      fx[j] -= f * nx;
+      fy[j] -= f * ny;
+    }
+    if (!own_i) return;  // another thread's i: that thread counts the pair
     if (overlap > worst * sigma) {
       worst = overlap / sigma;
       worst_particle = static_cast<int>(i);
@@ -145,33 +139,31 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
   sums.new_contacts += fresh;
 }
 
-/// Chunk c of `chunks` of both segments (interior, then shifted).
-template <bool Virial, bool Track, bool Split>
-PairSums chunk(State& s, const PairStep& ps, int c, int chunks, double* fx, double* fy, const SplitTarget& split) {
+/// Interior pairs [begin, end), then every image pair.
+template <bool Virial, bool Track, bool Owned>
+PairSums pairs(State& s, const PairStep& ps, std::size_t begin, std::size_t end, const OwnedRange& owned) {
   PairSums sums;
-  const PairChunk k = pair_chunk(s.list, c, chunks);
   std::uint8_t* touching = s.list.in_contact.data();
-  pair_range<Virial, Track, false, Split>(s, touching, ps.zeta, ps.stamp, ps.images, ps.pass, k.begin, k.end, fx, fy,
-                                          split, sums);
-  pair_range<Virial, Track, true, Split>(s, touching, ps.zeta, ps.stamp, ps.images, ps.pass, k.image_begin,
-                                         k.image_end, fx, fy, split, sums);
+  double* fx = s.fx.data();
+  double* fy = s.fy.data();
+  pair_range<Virial, Track, false, Owned>(s, touching, ps.zeta, ps.stamp, ps.images, ps.pass, begin, end, fx, fy,
+                                          owned, sums);
+  pair_range<Virial, Track, true, Owned>(s, touching, ps.zeta, ps.stamp, ps.images, ps.pass, s.list.interior,
+                                         s.list.i.size(), fx, fy, owned, sums);
   return sums;
 }
 
-template <bool Split>
-PairSums chunk_as(State& s, const PairStep& ps, int c, int chunks, double* fx, double* fy, const SplitTarget& split) {
+template <bool Owned>
+PairSums pairs_as(State& s, const PairStep& ps, std::size_t begin, std::size_t end, const OwnedRange& owned) {
   if (ps.virial)
-    return ps.track ? chunk<true, true, Split>(s, ps, c, chunks, fx, fy, split)
-                    : chunk<true, false, Split>(s, ps, c, chunks, fx, fy, split);
-  return ps.track ? chunk<false, true, Split>(s, ps, c, chunks, fx, fy, split)
-                  : chunk<false, false, Split>(s, ps, c, chunks, fx, fy, split);
+    return ps.track ? pairs<true, true, Owned>(s, ps, begin, end, owned) : pairs<true, false, Owned>(s, ps, begin, end, owned);
+  return ps.track ? pairs<false, true, Owned>(s, ps, begin, end, owned) : pairs<false, false, Owned>(s, ps, begin, end, owned);
 }
 
-PairSums chunk_of_list(State& s, const PairStep& ps, int c, int chunks, double* fx, double* fy, double* bx,
-                       double* by) {
-  if (!bx) return chunk_as<false>(s, ps, c, chunks, fx, fy, SplitTarget{});
-  const SplitTarget split{s.list.force_owner.data(), static_cast<std::uint8_t>(c), bx, by};
-  return chunk_as<true>(s, ps, c, chunks, fx, fy, split);
+/// All pairs (owned.count == 0), or those of an owner-computes thread: interior [begin, end).
+PairSums list_pairs(State& s, const PairStep& ps, std::size_t begin, std::size_t end, OwnedRange owned) {
+  if (owned.count == 0) return pairs_as<false>(s, ps, 0, s.list.interior, owned);
+  return pairs_as<true>(s, ps, begin, end, owned);
 }
 
 }  // namespace jamflow::sim::JAMFLOW_PAIR_LOOP_NS

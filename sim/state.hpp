@@ -33,13 +33,13 @@ struct NeighbourList {
   /// is s_y (δ + wraps L) for the image codes fixed at the build.
   long long offset_wraps = 0;
   long long builds = 0;
-  /// For the threaded step's split force writes (pair_forces.hpp): which of owner_chunks
-  /// chunks of the list has pairs touching each particle (shared_owner: more than one), the
-  /// shared particles in increasing order, and the build they were found for.
-  std::vector<std::uint8_t> force_owner;
-  std::vector<std::int32_t> shared;
-  int owner_chunks = 0;
-  long long owner_build = -1;
+  /// For threaded evaluations (pair_forces.hpp, owner computes): thread t of `threads`
+  /// adds forces only into its own particles [N t/T, N (t+1)/T); its interior pairs are those
+  /// from incoming[t] (the first whose j is one of its particles while i is not) to the end
+  /// of the pairs whose i is its own, own[t] … own[t+1]. Found for build `ranges_build`.
+  std::vector<std::size_t> incoming, own;
+  int ranges_threads = 0;
+  long long ranges_build = -1;
 
   bool touching(std::size_t k) const { return in_contact[k] == contact_stamp; }
   /// Before a tracked evaluation: the next stamp. Stale stamps only ever lie below the
@@ -76,16 +76,12 @@ struct State {
   std::vector<std::int32_t> id;  ///< original particle number (arrays are re-sorted by cell)
   NeighbourList list;
   int threads = 1;  ///< OpenMP threads for the pair and integration loops (a parameter, not state)
-  /// Force buffers of chunks 1 … threads−1 (chunk 0 adds into fx), zero between steps
-  /// (but while a kick is pending they hold the last evaluation's forces).
-  std::vector<double> thread_fx, thread_fy;
   /// The last step left its second half kick to the next one (StepEnd::kick_pending, which
-  /// saves a pass over memory and a barrier): vx, vy are the half-step velocities, and the
-  /// forces are fx, fy plus the buffers of chunks 1 … pending_chunks−1, still to be added.
+  /// saves a pass over memory and a barrier): vx, vy are the half-step velocities, and fx, fy
+  /// the forces their second half kick still has to add.
   /// complete_kick() (integrator.hpp) applies it; never pending when anything else reads the
   /// velocities or forces (checkpoints, sampling, the final state).
   bool kick_pending = false;
-  int pending_chunks = 1;
   double pending_half_dt = 0;
 
   double& x(std::size_t k) { return xy[2 * k]; }

@@ -1,15 +1,25 @@
-// OpenMP inside one run: bit-identical for a fixed thread count, and independent of the
-// thread count up to round-off of the force sums.
+// OpenMP inside one run (owner computes, pair_forces_owned): every thread sums the forces of
+// its own particles in the serial loop's order, so forces and the whole trajectory are the
+// one-thread bits at any thread count; only the pair sums (virial) are added thread by thread,
+// equal to round-off. A run is bit-identical for a fixed thread count.
 
 #include <gtest/gtest.h>
 
 #include "random_state.hpp"
+#include "same_bits.hpp"
 #include "sim/engine.hpp"
+#include "sim/integrator.hpp"
+#include "sim/lees_edwards_box.hpp"
 #include "sim/neighbour_list.hpp"
 #include "sim/pair_forces.hpp"
+#include "sim/preparation.hpp"
+
+#include <cmath>
+#include <vector>
 
 using namespace jamflow::sim;
 using jamflow::sim::testing::random_state;
+using jamflow::sim::testing::same_bits;
 
 namespace {
 nlohmann::json physics(nlohmann::json s) {
@@ -25,21 +35,74 @@ Parameters threaded(int threads) {
 }
 }  // namespace
 
-TEST(Threads, ForcesAgreeToRoundOffAcrossThreadCounts) {
+// 40 threads on N = 3000 give stripes of 75 particles, less than the ~110 (a row of cells) a
+// pair spans: there a thread's pairs reach the particles of the thread after next.
+TEST(Threads, ForcesAreTheSerialBitsAtAnyThreadCount) {
   State one = random_state(3000, 0.8, 21);
   build_neighbour_list(one);
-  State two = one;
-  one.threads = 1;
-  two.threads = 2;
   const SpringDashpot law{0.1};
-  const PairSums a = compute_pair_forces(one, law, true, true), b = compute_pair_forces(two, law, true, true);
-  EXPECT_EQ(a.contacts, b.contacts);
-  EXPECT_EQ(a.new_contacts, b.new_contacts);
-  EXPECT_NEAR(a.virial_trace, b.virial_trace, 1e-12 * std::abs(a.virial_trace));
-  for (int k = 0; k < one.N; ++k) {
-    EXPECT_NEAR(one.fx[k], two.fx[k], 1e-14);
-    EXPECT_NEAR(one.fy[k], two.fy[k], 1e-14);
+  State two_rounds = one;
+  compute_pair_forces(two_rounds, law, true, true);  // a first tracked evaluation: stamps to carry
+  for (const int threads : {2, 3, 40}) {
+    SCOPED_TRACE(::testing::Message() << threads << " threads");
+    State serial = two_rounds, threaded = two_rounds;
+    serial.threads = 1;
+    threaded.threads = threads;
+    // Move the particles a little, so that some contacts are new at the second evaluation.
+    for (State* s : {&serial, &threaded})
+      for (int k = 0; k < s->N; ++k) s->x(k) += 0.02 * std::sin(k), s->y(k) += 0.02 * std::cos(3.0 * k);
+    const PairSums a = compute_pair_forces(serial, law, true, true);
+    const PairSums b = compute_pair_forces(threaded, law, true, true);
+    if (threads == 40) {  // the case the comment above is about
+      bool beyond_next = false;
+      for (int u = 2; u < threads; ++u) beyond_next = beyond_next || threaded.list.incoming[u] < threaded.list.own[u - 1];
+      EXPECT_TRUE(beyond_next) << "no pair reaches the thread after next: the case is not tested";
+    }
+    EXPECT_TRUE(same_bits(serial.fx, threaded.fx));
+    EXPECT_TRUE(same_bits(serial.fy, threaded.fy));
+    EXPECT_EQ(serial.list.contact_flags(), threaded.list.contact_flags());
+    EXPECT_GT(a.contacts, 500);
+    EXPECT_GT(a.new_contacts, 10);
+    EXPECT_EQ(a.contacts, b.contacts) << "each pair counted once, by the thread of its i";
+    EXPECT_EQ(a.new_contacts, b.new_contacts);
+    EXPECT_EQ(a.worst_overlap, b.worst_overlap);
+    EXPECT_NEAR(a.virial_trace, b.virial_trace, 1e-12 * std::abs(a.virial_trace));
+    EXPECT_NEAR(a.virial_xy, b.virial_xy, 1e-12 * std::abs(a.virial_trace));
   }
+}
+
+// Sheared steps with rebuilds (the team's build, then the threads' pair ranges found anew),
+// sampling and pending kicks: positions and velocities stay the one-thread bits.
+TEST(Threads, TrajectoryIsTheSerialOneAtAnyThreadCount) {
+  const Parameters p = parameters_from_json({{"N", 900}, {"phi", 0.82}});
+  long long prep = 0;
+  State start = prepare_state(p, derive(p), 1e-4, prep);
+  impose_shear_profile(start, 1e-2 - start.gamma_dot);
+  start.gamma_dot = 1e-2;
+  const SpringDashpot law{0.3};
+  initial_forces(start, law, true);
+  State serial = start;
+  serial.threads = 1;
+  std::vector<State> threaded(3, start);
+  for (int t = 0; t < 3; ++t) threaded[t].threads = t + 2;
+  for (int step = 1; step <= 400; ++step) {
+    const bool sample = step % 10 == 0;
+    const StepEnd end = sample ? StepEnd::velocities : StepEnd::kick_pending;
+    const PairSums a = velocity_verlet_step(serial, law, 0.2, sample, true, end);
+    for (State& s : threaded) {
+      const PairSums b = velocity_verlet_step(s, law, 0.2, sample, true, end);
+      ASSERT_EQ(a.new_contacts, b.new_contacts) << s.threads << ' ' << step;
+      ASSERT_EQ(a.contacts, b.contacts) << s.threads << ' ' << step;
+      if (sample) {
+        ASSERT_TRUE(same_bits(serial.xy, s.xy)) << s.threads << ' ' << step;
+        ASSERT_TRUE(same_bits(serial.vx, s.vx)) << s.threads << ' ' << step;
+        ASSERT_TRUE(same_bits(serial.vy, s.vy)) << s.threads << ' ' << step;
+        ASSERT_NEAR(a.virial_trace, b.virial_trace, 1e-12 * std::abs(a.virial_trace)) << s.threads << ' ' << step;
+      }
+    }
+  }
+  EXPECT_GT(serial.list.builds - start.list.builds, 5) << "the test should cross rebuilds";
+  for (const State& s : threaded) EXPECT_EQ(s.list.builds, serial.list.builds);
 }
 
 TEST(Threads, FixedThreadCountIsBitIdentical) {
@@ -48,11 +111,11 @@ TEST(Threads, FixedThreadCountIsBitIdentical) {
 }
 
 TEST(Threads, ObservablesIndependentOfThreadCount) {
-  // Round-off differences grow chaotically, so the runs agree statistically, not bitwise.
+  // The same trajectory: the kinetic means are the same bits; the stress (virial) to round-off.
   const RunOutcome a = run(threaded(1)), b = run(threaded(2));
-  for (const char* key : {"P_star", "T", "Z"}) {
+  for (const char* key : {"T", "Z"}) EXPECT_EQ(a.summary[key]["mean"].get<double>(), b.summary[key]["mean"].get<double>()) << key;
+  for (const char* key : {"P_star", "eta_star"}) {
     const double ma = a.summary[key]["mean"], mb = b.summary[key]["mean"];
-    const double ea = a.summary[key]["err"], eb = b.summary[key]["err"];
-    EXPECT_NEAR(ma, mb, 4 * std::hypot(ea, eb)) << key;
+    EXPECT_NEAR(ma, mb, 1e-12 * std::abs(ma)) << key;
   }
 }
