@@ -73,13 +73,14 @@ std::string loadavg() {
 template <class T>
 std::size_t bytes(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
 
-/// Heap bytes the state holds (per-particle arrays and the list).
+/// Heap bytes a run holds: the state (per-particle arrays, the list) and the build scratch kept
+/// between builds.
 std::size_t state_bytes(const State& s) {
   std::size_t b = 0;
   for (const auto* v : {&s.xy, &s.vx, &s.vy, &s.fx, &s.fy, &s.diameter, &s.ux, &s.uy})
     b += bytes(*v);
   b += bytes(s.id) + bytes(s.list.i) + bytes(s.list.j) + bytes(s.list.in_contact) + bytes(s.list.image) +
-       bytes(s.list.range2) + bytes(s.list.incoming) + bytes(s.list.own);
+       bytes(s.list.range2) + bytes(s.list.incoming) + bytes(s.list.own) + kept_build_scratch_bytes();
   return b;
 }
 

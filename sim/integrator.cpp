@@ -117,15 +117,25 @@ void leave_pending(State& s, double dt) {
   s.pending_half_dt = 0.5 * dt;
 }
 
+/// The build scratch of the calling thread, kept from build to build: a build then allocates
+/// nothing (its ~100 bytes per particle of vectors keep their capacity, and swap_sorted trades
+/// the state's arrays for the scratch's), where a fresh scratch took new pages each time —
+/// page faults, which on these VMs also serialise the team's threads. Taken before a parallel
+/// region and passed in: a thread_local named inside would be each thread's own.
+BuildScratch& build_scratch() {
+  static thread_local BuildScratch scratch;
+  return scratch;
+}
+
+template <class T>
+std::size_t capacity_bytes(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
+
 PairSums serial_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track, StepEnd end,
                      EndChecks* checks) {
   const int n = s.N;
   const BoxStep b = box_step(s, dt, kick_drift(s, take_pending(s), dt, 0, n));
   commit(s, b);
-  if (b.rebuild) {
-    BuildScratch scratch;
-    build_neighbour_list_in_team(s, scratch);
-  }
+  if (b.rebuild) build_neighbour_list_in_team(s, build_scratch());
   if (track) s.list.begin_tracked_evaluation();
   const PairSums sums = pair_forces_all(s, pair_step(s, law.zeta, virial, track));
   if (end == StepEnd::kick_pending) {
@@ -160,7 +170,7 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
   std::vector<std::uint64_t> carry(checks ? threads : 0, 0);  // (no allocation on plain steps)
   bool committed = false;
   BoxStep taken{};
-  BuildScratch scratch;  // shared by the team when the list is rebuilt
+  BuildScratch& scratch = build_scratch();  // the caller's, shared by the team when the list is rebuilt
 #pragma omp parallel num_threads(threads)
   {
 #pragma omp for schedule(static, 1)
@@ -232,6 +242,18 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
   PairSums sums = part[0];
   for (int t = 1; t < threads; ++t) sums.add(part[t]);
   return sums;
+}
+
+std::size_t kept_build_scratch_bytes() {
+  const BuildScratch& b = build_scratch();
+  std::size_t n = capacity_bytes(b.cell) + capacity_bytes(b.cell_start) + capacity_bytes(b.sorted_cell) +
+                  capacity_bytes(b.order) + capacity_bytes(b.sorted_id) + capacity_bytes(b.sorted_xy) +
+                  capacity_bytes(b.touching_i) + capacity_bytes(b.touching_j) + capacity_bytes(b.contact_start) +
+                  capacity_bytes(b.contact_partner);
+  for (const auto& v : b.sorted) n += capacity_bytes(v);
+  for (const auto& p : b.parts)
+    n += capacity_bytes(p.i) + capacity_bytes(p.j) + capacity_bytes(p.bi) + capacity_bytes(p.bj) + capacity_bytes(p.bcode);
+  return n;
 }
 
 void complete_kick(State& s) {

@@ -1,7 +1,7 @@
 # The engine's suites (issue 3). Fast ones run in CI; the stiff near-rigid run is "long".
 jamflow_test(test_sim_parameters SOURCES test_parameters.cpp LIBS jamflow_sim LABELS sim)
 jamflow_test(test_sim_collisions SOURCES test_binary_collision.cpp LIBS jamflow_sim LABELS sim)
-jamflow_test(test_sim_lees_edwards SOURCES test_lees_edwards.cpp LIBS jamflow_sim GSL::gsl LABELS sim)
+jamflow_test(test_sim_lees_edwards SOURCES test_lees_edwards.cpp LIBS jamflow_sim GSL::gsl OpenMP::OpenMP_CXX LABELS sim)
 jamflow_test(test_sim_stress SOURCES test_stress.cpp LIBS jamflow_sim LABELS sim)
 jamflow_test(test_sim_mean_flow SOURCES test_mean_flow.cpp LIBS jamflow_sim LABELS sim)
 jamflow_test(test_sim_overlap_removal SOURCES test_overlap_removal.cpp LIBS jamflow_sim GSL::gsl LABELS sim)

@@ -131,6 +131,36 @@ TEST(NeighbourList, RebuildCarriesTheContactsOverSoNoneIsCountedNew) {
   }
 }
 
+// The integrator keeps one BuildScratch from build to build (no allocation per build): what a
+// build leaves in it must not leak into the next — another state, another size, a team of two.
+TEST(NeighbourList, AScratchKeptFromBuildToBuildGivesAFreshScratchsList) {
+  const SpringDashpot law{0.05};
+  auto touched = [&](State s) {  // contacts flagged, particles moved: the next build re-sorts and carries them
+    build_neighbour_list(s);
+    compute_pair_forces(s, law, false, true);
+    for (int k = 0; k < s.N; ++k) s.x(k) += 0.1 * s.L;
+    return s;
+  };
+  const State a = touched(random_state(500, 0.85, 7)), b = touched(random_state(300, 0.8, 8));
+  BuildScratch kept;
+  for (const State* next : {&a, &b, &a}) {
+    for (const int team : {1, 2}) {
+      State fresh = *next, reused = *next;
+      build_neighbour_list(fresh);
+#pragma omp parallel num_threads(team)
+      build_neighbour_list_in_team(reused, kept);
+      EXPECT_EQ(fresh.list.i, reused.list.i) << next->N << ' ' << team;
+      EXPECT_EQ(fresh.list.j, reused.list.j);
+      EXPECT_EQ(fresh.list.image, reused.list.image);
+      EXPECT_EQ(fresh.list.contact_flags(), reused.list.contact_flags());
+      EXPECT_EQ(fresh.id, reused.id);
+      EXPECT_EQ(fresh.xy, reused.xy);
+      EXPECT_EQ(fresh.vx, reused.vx);
+    }
+  }
+  EXPECT_GT(std::count(a.list.in_contact.begin(), a.list.in_contact.end(), a.list.contact_stamp), 100);
+}
+
 TEST(NeighbourList, StaysValidUnderShearAndRebuildsRarely) {
   // At every 5th step the contacts the list sees are exactly the brute-force contacts, under
   // strong shear (Δγ = 2e-3 per step) and at a paper-like rate (2e-4 per step). The
