@@ -14,9 +14,11 @@
 #include "sim/lees_edwards_box.hpp"
 #include "sim/preparation.hpp"
 #include "same_bits.hpp"
+#include "sheared_state.hpp"
 
 using namespace jamflow::sim;
 using jamflow::sim::testing::same_bits;
+using jamflow::sim::testing::strongly_sheared_state;
 
 namespace {
 
@@ -34,14 +36,8 @@ void expect_same_state(const State& a, const State& b, int step) {
 }  // namespace
 
 TEST(KickPending, SameBitsAsStepsEndingWithVelocities) {
-  const Parameters p = parameters_from_json({{"N", 900}, {"phi", 0.82}});
-  long long prep = 0;
-  State start = prepare_state(p, derive(p), 1e-4, prep);
-  // A strong shear: frequent rebuilds and, in 700 steps, a wrap of the offset (γ̇ Δt 700 > 1).
-  impose_shear_profile(start, 1e-2 - start.gamma_dot);
-  start.gamma_dot = 1e-2;
   const SpringDashpot law{0.3};
-  initial_forces(start, law, true);
+  const State start = strongly_sheared_state(law);  // rebuilds and, in 700 steps, a wrap of the offset
   for (const int threads : {1, 2, 3}) {
     State a = start, b = start;
     a.threads = b.threads = threads;

@@ -7,12 +7,11 @@
 
 #include "random_state.hpp"
 #include "same_bits.hpp"
+#include "sheared_state.hpp"
 #include "sim/engine.hpp"
 #include "sim/integrator.hpp"
-#include "sim/lees_edwards_box.hpp"
 #include "sim/neighbour_list.hpp"
 #include "sim/pair_forces.hpp"
-#include "sim/preparation.hpp"
 
 #include <cmath>
 #include <vector>
@@ -20,6 +19,7 @@
 using namespace jamflow::sim;
 using jamflow::sim::testing::random_state;
 using jamflow::sim::testing::same_bits;
+using jamflow::sim::testing::strongly_sheared_state;
 
 namespace {
 nlohmann::json physics(nlohmann::json s) {
@@ -74,13 +74,8 @@ TEST(Threads, ForcesAreTheSerialBitsAtAnyThreadCount) {
 // Sheared steps with rebuilds (the team's build, then the threads' pair ranges found anew),
 // sampling and pending kicks: positions and velocities stay the one-thread bits.
 TEST(Threads, TrajectoryIsTheSerialOneAtAnyThreadCount) {
-  const Parameters p = parameters_from_json({{"N", 900}, {"phi", 0.82}});
-  long long prep = 0;
-  State start = prepare_state(p, derive(p), 1e-4, prep);
-  impose_shear_profile(start, 1e-2 - start.gamma_dot);
-  start.gamma_dot = 1e-2;
   const SpringDashpot law{0.3};
-  initial_forces(start, law, true);
+  const State start = strongly_sheared_state(law);
   State serial = start;
   serial.threads = 1;
   std::vector<State> threaded(3, start);
