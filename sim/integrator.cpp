@@ -120,8 +120,8 @@ void leave_pending(State& s, double dt) {
 /// The build scratch of the calling thread, kept from build to build: a build then allocates
 /// nothing (its ~100 bytes per particle of vectors keep their capacity, and swap_sorted trades
 /// the state's arrays for the scratch's), where a fresh scratch took new pages each time —
-/// page faults, which on these VMs also serialise the team's threads. Taken before a parallel
-/// region and passed in: a thread_local named inside would be each thread's own.
+/// page faults, which take the memory-map lock the team's threads share. Taken before a
+/// parallel region and passed in: a thread_local named inside would be each thread's own.
 BuildScratch& build_scratch() {
   static thread_local BuildScratch scratch;
   return scratch;
