@@ -127,9 +127,6 @@ BuildScratch& build_scratch() {
   return scratch;
 }
 
-template <class T>
-std::size_t capacity_bytes(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
-
 PairSums serial_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track, StepEnd end,
                      EndChecks* checks) {
   const int n = s.N;
@@ -244,17 +241,7 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
   return sums;
 }
 
-std::size_t kept_build_scratch_bytes() {
-  const BuildScratch& b = build_scratch();
-  std::size_t n = capacity_bytes(b.cell) + capacity_bytes(b.cell_start) + capacity_bytes(b.sorted_cell) +
-                  capacity_bytes(b.order) + capacity_bytes(b.sorted_id) + capacity_bytes(b.sorted_xy) +
-                  capacity_bytes(b.touching_i) + capacity_bytes(b.touching_j) + capacity_bytes(b.contact_start) +
-                  capacity_bytes(b.contact_partner);
-  for (const auto& v : b.sorted) n += capacity_bytes(v);
-  for (const auto& p : b.parts)
-    n += capacity_bytes(p.i) + capacity_bytes(p.j) + capacity_bytes(p.bi) + capacity_bytes(p.bj) + capacity_bytes(p.bcode);
-  return n;
-}
+std::size_t kept_build_scratch_bytes() { return build_scratch().heap_bytes(); }
 
 void complete_kick(State& s) {
   if (!s.kick_pending) return;

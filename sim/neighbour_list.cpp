@@ -300,6 +300,16 @@ void build_neighbour_list_in_team(State& s, BuildScratch& b) {
   finish_build(s);
 }
 
+std::size_t BuildScratch::heap_bytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  std::size_t n = bytes(cell) + bytes(cell_start) + bytes(sorted_cell) + bytes(order) + bytes(sorted_id) +
+                  bytes(sorted_xy) + bytes(touching_i) + bytes(touching_j) + bytes(contact_start) +
+                  bytes(contact_partner) + bytes(parts);
+  for (const auto& v : sorted) n += bytes(v);
+  for (const Part& p : parts) n += bytes(p.i) + bytes(p.j) + bytes(p.bi) + bytes(p.bj) + bytes(p.bcode);
+  return n;
+}
+
 void build_neighbour_list(State& s) {
   BuildScratch b;
   build_neighbour_list_in_team(s, b);

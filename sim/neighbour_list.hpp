@@ -38,6 +38,9 @@ struct BuildScratch {
   /// contact_start[p + 1]) (a lookup per new pair, not a search).
   std::vector<std::int32_t> touching_i, touching_j, contact_start, contact_partner;
   std::vector<Part> parts;
+
+  /// Heap bytes its vectors hold (capacity), kept from build to build by the integrator.
+  std::size_t heap_bytes() const;
 };
 
 /// The same build by the threads of the enclosing OpenMP team (every thread calls it, with

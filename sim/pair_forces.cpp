@@ -16,12 +16,14 @@
 namespace jamflow::sim {
 #ifdef JAMFLOW_AVX_CLONES
 namespace pair_loop_avx {
-PairSums list_pairs(State& s, const PairStep& ps, std::size_t begin, std::size_t end, OwnedRange owned);
+PairSums list_pairs(State& s, const PairStep& ps, std::size_t begin, std::size_t end, const OwnedRange* owned);
 }
 #endif
 
 namespace {
-PairSums dispatch(State& s, const PairStep& ps, std::size_t begin, std::size_t end, OwnedRange owned) {
+/// The pair loop of this CPU: interior pairs [begin, end) and the image pairs, forces on
+/// `owned` particles only, or on all (nullptr).
+PairSums dispatch(State& s, const PairStep& ps, std::size_t begin, std::size_t end, const OwnedRange* owned) {
 #ifdef JAMFLOW_AVX_CLONES
   static const bool avx = __builtin_cpu_supports("avx");
   if (avx) return pair_loop_avx::list_pairs(s, ps, begin, end, owned);
@@ -39,14 +41,14 @@ PairStep pair_step(const State& s, double zeta, bool virial, bool track) {
   return pair_step(s, s.offset, s.list.offset_wraps, s.list.contact_stamp, zeta, virial, track);
 }
 
-PairSums pair_forces_all(State& s, const PairStep& ps) { return dispatch(s, ps, 0, s.list.interior, {}); }
+PairSums pair_forces_all(State& s, const PairStep& ps) { return dispatch(s, ps, 0, s.list.interior, nullptr); }
 
 PairSums pair_forces_owned(State& s, const PairStep& ps, int t, int threads) {
   const NeighbourList& list = s.list;
   const int lo = particles_begin(s.N, t, threads), hi = particles_begin(s.N, t + 1, threads);
   if (hi == lo) return {};  // (more threads than particles)
   const OwnedRange owned{static_cast<std::uint32_t>(lo), static_cast<std::uint32_t>(hi - lo)};
-  return dispatch(s, ps, list.incoming[t], list.own[t + 1], owned);
+  return dispatch(s, ps, list.incoming[t], list.own[t + 1], &owned);
 }
 
 bool thread_pairs_current(const State& s, int threads) {
@@ -65,11 +67,9 @@ void assign_thread_pairs(State& s, int threads) {
   }
   list.incoming.assign(list.own.begin(), list.own.end() - 1);
   // The thread of each pair's j, where it is a later one than i's: that thread must start there.
+  // (The largest u with ⌊N u/T⌋ ≤ p, i.e. N u < (p + 1) T.)
   auto thread_of = [&](std::int32_t p) {
-    int u = static_cast<int>(static_cast<long long>(p) * threads / s.N);
-    while (u + 1 < threads && particles_begin(s.N, u + 1, threads) <= p) ++u;
-    while (u > 0 && particles_begin(s.N, u, threads) > p) --u;
-    return u;
+    return static_cast<int>(((static_cast<long long>(p) + 1) * threads - 1) / s.N);
   };
   for (int t = 0; t + 1 < threads; ++t) {
     const std::int32_t hi = particles_begin(s.N, t + 1, threads);

@@ -160,10 +160,10 @@ PairSums pairs_as(State& s, const PairStep& ps, std::size_t begin, std::size_t e
   return ps.track ? pairs<false, true, Owned>(s, ps, begin, end, owned) : pairs<false, false, Owned>(s, ps, begin, end, owned);
 }
 
-/// All pairs (owned.count == 0), or those of an owner-computes thread: interior [begin, end).
-PairSums list_pairs(State& s, const PairStep& ps, std::size_t begin, std::size_t end, OwnedRange owned) {
-  if (owned.count == 0) return pairs_as<false>(s, ps, 0, s.list.interior, owned);
-  return pairs_as<true>(s, ps, begin, end, owned);
+/// Interior pairs [begin, end) and the image pairs: forces on every particle (owned null), or
+/// on an owner-computes thread's only.
+PairSums list_pairs(State& s, const PairStep& ps, std::size_t begin, std::size_t end, const OwnedRange* owned) {
+  return owned ? pairs_as<true>(s, ps, begin, end, *owned) : pairs_as<false>(s, ps, begin, end, OwnedRange{});
 }
 
 }  // namespace jamflow::sim::JAMFLOW_PAIR_LOOP_NS
