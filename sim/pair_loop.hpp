@@ -90,6 +90,14 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
       touching[k] = stamp;
     }
   };
+  // An owner-computes thread skips the image pairs of two other threads' particles before
+  // loading their positions: every line another core reads costs its owner ~40 ns when its
+  // drift next writes it (N = 20000 on 2 threads: ~80 such lines per thread per step, the
+  // drift 30 → 22 µs per thread). Nothing of such a pair is this thread's, so the same bits.
+  auto neither_owned = [&](std::size_t k) {
+    if constexpr (Shifted && Owned) return !owned.has(li[k]) && !owned.has(lj[k]);
+    return false;
+  };
   // The first block, walked in one pass before anything is known, is short: a small system's
   // list (~700 pairs at N = 256) is only a block or two long.
   constexpr std::size_t block = 512, first_block = 64;
@@ -100,6 +108,7 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
     std::size_t hits = 0;
     if (two_pass) {
       for (std::size_t k = base; k < stop; ++k) {
+        if (neither_owned(k)) continue;
         v2d d;
         const double r2 = separation(k, static_cast<std::size_t>(li[k]) << 4, static_cast<std::size_t>(lj[k]) << 4, d);
         hit[hits] = static_cast<std::uint16_t>(k - base);
@@ -117,6 +126,7 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
         // Byte offsets of the (x, y) pairs: the hot path keeps only these, and the contact path
         // shifts them back (the empty asm hides that oi is li[k] << 4, or GCC keeps a copy of
         // li[k] in a register for the rare contact: three register moves per pair).
+        if (neither_owned(k)) continue;
         std::size_t oi = static_cast<std::size_t>(li[k]) << 4, oj = static_cast<std::size_t>(lj[k]) << 4;
         asm("" : "+r"(oi), "+r"(oj));
         v2d d;
