@@ -227,11 +227,13 @@ void place_parts(State& s, BuildScratch& b) {
   for (auto& part : b.parts) part.at = at, at += part.i.size();
   list.interior = at;
   for (auto& part : b.parts) part.bat = at, at += part.bi.size();
-  // Capacity left from a longer list (e.g. of the preparation) is memory the run never uses;
-  // reserve first, or resize would double the capacity when the list grows.
+  // Capacity left from a longer list (e.g. of the preparation) is memory the run never uses.
+  // A list that outgrows its capacity gets 1/16 more: the length moves by a few pairs from
+  // build to build, and an exact reserve reallocated and copied the list (~1 MB at N = 20000,
+  // on one thread while the team waited: ~160 µs) at about every second build.
   auto fit = [at](auto& v) {
     if (v.capacity() > at + at / 4) v = {};
-    v.reserve(at);
+    if (v.capacity() < at) v.reserve(at + at / 16);
     v.resize(at);
   };
   fit(list.i), fit(list.j), fit(list.image), fit(list.range2), fit(list.in_contact);
