@@ -91,7 +91,7 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
     }
   };
   // An owner-computes thread skips the image pairs of two other threads' particles before
-  // loading their positions: every line another core reads costs its owner ~40 ns when its
+  // loading their positions: every line another core reads costs its owner ~35 ns when its
   // drift next writes it (N = 20000 on 2 threads: ~80 such lines per thread per step, the
   // drift 30 → 22 µs per thread). Nothing of such a pair is this thread's, so the same bits.
   auto neither_owned = [&](std::size_t k) {
