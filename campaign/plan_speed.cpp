@@ -10,30 +10,25 @@
 namespace jamflow::campaign {
 namespace {
 
-// The engine of c5ca259 (README "Speed", table "Engine of c5ca259: list builds 2–3× cheaper"):
-// bench_engine run side by side with the engine before it on quiet cores (every other process
-// stopped), 2026-12-12 22:25–22:57 UTC, one thread, the median of the listed runs of each case.
-// These are timed sheared steps (--particle-steps 3e8–6e8) on that one machine, not whole runs:
-// the preparation before shear is outside them, as it is outside the plan's particle-steps
-// (a whole run of strain 1 + 2 at bi N = 2401 ran at 1.35e8–1.38e8, 0.8× the step rate).
-// N = 2401: mono φ = 0.50 2.31e8 (2.28e8, 2.31e8, 2.31e8, 2.34e8), bi φ = 0.80 1.69e8 (1.59e8,
-// 1.65e8, 1.67e8, three at 1.71e8–1.73e8); contacts per particle Z 0.04 / 0.21. The dispersity
+// The engine of 2f3acb6 (README "Speed", "Current figures"): bench_engine on one thread, the
+// median of five runs on a quiet host, 2026-12-21 20:52–20:57 UTC (two) and 21:28–21:30 UTC
+// (three), every case of the bench. These are timed sheared steps (--particle-steps 3e8, after
+// strain 2) on that one machine, not whole runs: the preparation before shear is outside them,
+// as it is outside the plan's particle-steps (a whole run of strain 1 + 2 at bi N = 2401 ran at
+// 1.62e8–1.66e8, 0.96× the step rate, since the FIRE preparation of revision 6).
+// N = 2401: mono φ = 0.50 2.34e8 (2.24e8, 2.31e8, 2.34e8, 2.36e8, 2.39e8), bi φ = 0.80 1.72e8
+// (1.69e8–1.73e8), φ = 0.82 1.45e8 (1.42e8–1.48e8), φ = 0.84 8.67e7 (8.60e7–8.78e7), φ = 0.86
+// 5.82e7 (5.79e7–5.96e7); contacts per particle Z 0.04, 0.21, 0.52, 2.06, 3.62. The dispersity
 // matters through φ alone here: what costs is the contacts per particle.
-// Near jamming the engine of 637b6c4 (two passes per block of pairs where contacts are
-// frequent, README "Engine of 637b6c4"), scaled to that day by ratios measured side by side on
-// 2026-12-13: bi φ = 0.84 (Z 2.06) 5.095e7 × 1.55 (the median of nine new/old ratios, 1.33–1.90)
-// = 7.9e7; bi φ = 0.82 (Z 0.52) at 0.866 of φ = 0.80's rate (1.35e8–1.36e8 against 1.55e8–1.58e8
-// alternately, 06:59 UTC) = 1.46e8 (log-linear between 0.80 and 0.84 would say 1.16e8); bi
-// φ = 0.86 (Z 3.63, a build every 45 steps) at 0.676 of φ = 0.84's rate (5.46e7, 5.70e7, 5.66e7
-// against 8.64e7, 8.37e7, 5.96e7 alternately, 08:38 UTC; the ratio of the medians) = 5.34e7.
-// (Until 2026-12-13 the table was the older engine's, 78fedba, 17:47 UTC: 1.77e8, 1.50e8,
-// 4.39e7, and 1.23e8, 7.83e7 at N = 20000, 200 000; then c5ca259's with 5.095e7 at φ = 0.84.)
+// (Until 2026-12-21 the table was that of c5ca259 with 637b6c4's near jamming, 2026-12-12/13:
+// 2.31e8, 1.69e8, 1.46e8, 7.9e7, 5.34e7, and 0.85, 0.52 of the N = 2401 rate at N = 20000,
+// 200 000; before 2026-12-13 that of 78fedba.)
 constexpr std::array<std::array<double, 2>, 5> by_phi = {
-    {{0.50, 2.31e8}, {0.80, 1.69e8}, {0.82, 1.46e8}, {0.84, 7.9e7}, {0.86, 5.34e7}}};
-// Rate at N relative to N = 2401 (bi φ = 0.80, same measurement): 1.43e8 at 20000 (1.43e8,
-// 1.43e8, 1.53e8; 0.85), 8.765e7 at 200 000 (8.4e7, 8.62e7, 8.91e7, 1.00e8; 0.52, memory-bound).
+    {{0.50, 2.34e8}, {0.80, 1.72e8}, {0.82, 1.45e8}, {0.84, 8.67e7}, {0.86, 5.82e7}}};
+// Rate at N relative to N = 2401 (bi φ = 0.80, same runs): 1.59e8 at 20000 (1.52e8–1.59e8;
+// 0.92), 1.39e8 at 200 000 (1.30e8–1.42e8; 0.81, the pair loop and builds reading memory).
 // Below 2401 there is no measurement: taken as 2401.
-constexpr std::array<std::array<double, 2>, 3> by_N = {{{2401, 1.0}, {20000, 1.43 / 1.69}, {200000, 0.8765 / 1.69}}};
+constexpr std::array<std::array<double, 2>, 3> by_N = {{{2401, 1.0}, {20000, 1.59 / 1.72}, {200000, 1.39 / 1.72}}};
 
 /// Piecewise-linear interpolation of log y in x (clamped), x increasing.
 template <std::size_t K>

@@ -16,22 +16,22 @@ using namespace jamflow::campaign;
 using namespace jamflow::testing;
 
 TEST(PlanSpeed, TableAtItsPointsBetweenAndBeyond) {
-  // c5ca259 away from jamming, 637b6c4 near it, one thread: README "Speed"'s side-by-side runs.
-  EXPECT_DOUBLE_EQ(table_speed(0.50, 2401), 2.31e8);
-  EXPECT_DOUBLE_EQ(table_speed(0.80, 2401), 1.69e8);
-  EXPECT_DOUBLE_EQ(table_speed(0.82, 2401), 1.46e8);
-  EXPECT_DOUBLE_EQ(table_speed(0.84, 2401), 7.9e7);
-  EXPECT_DOUBLE_EQ(table_speed(0.86, 2401), 5.34e7);
-  EXPECT_NEAR(table_speed(0.83, 2401), std::sqrt(1.46e8 * 7.9e7), 1e-6 * 1e8);  // log-linear in φ
-  EXPECT_NEAR(table_speed(0.65, 2401), std::sqrt(2.31e8 * 1.69e8), 1e-6 * 2e8);
-  EXPECT_NEAR(table_speed(0.80, 20000), 1.43e8, 1e-6 * 1.43e8);
-  EXPECT_NEAR(table_speed(0.80, 200000), 8.765e7, 1e-6 * 8.765e7);
-  EXPECT_NEAR(table_speed(0.84, 20000), 7.9e7 * 1.43 / 1.69, 1e-6 * 7e7);  // φ and N factorise
-  EXPECT_NEAR(table_speed(0.80, std::sqrt(2401.0 * 20000)), std::sqrt(1.69e8 * 1.43e8), 1e-6 * 1.5e8);  // log-log in N
-  EXPECT_DOUBLE_EQ(table_speed(0.30, 2401), 2.31e8);  // clamped at the ends
-  EXPECT_DOUBLE_EQ(table_speed(0.90, 2401), 5.34e7);
-  EXPECT_DOUBLE_EQ(table_speed(0.80, 128), 1.69e8);
-  EXPECT_NEAR(table_speed(0.80, 1e6), 8.765e7, 1e-6 * 8.765e7);
+  // 2f3acb6, one thread, the median of five runs: README "Speed", "Current figures".
+  EXPECT_DOUBLE_EQ(table_speed(0.50, 2401), 2.34e8);
+  EXPECT_DOUBLE_EQ(table_speed(0.80, 2401), 1.72e8);
+  EXPECT_DOUBLE_EQ(table_speed(0.82, 2401), 1.45e8);
+  EXPECT_DOUBLE_EQ(table_speed(0.84, 2401), 8.67e7);
+  EXPECT_DOUBLE_EQ(table_speed(0.86, 2401), 5.82e7);
+  EXPECT_NEAR(table_speed(0.83, 2401), std::sqrt(1.45e8 * 8.67e7), 1e-6 * 1e8);  // log-linear in φ
+  EXPECT_NEAR(table_speed(0.65, 2401), std::sqrt(2.34e8 * 1.72e8), 1e-6 * 2e8);
+  EXPECT_NEAR(table_speed(0.80, 20000), 1.59e8, 1e-6 * 1.59e8);
+  EXPECT_NEAR(table_speed(0.80, 200000), 1.39e8, 1e-6 * 1.39e8);
+  EXPECT_NEAR(table_speed(0.84, 20000), 8.67e7 * 1.59 / 1.72, 1e-6 * 7e7);  // φ and N factorise
+  EXPECT_NEAR(table_speed(0.80, std::sqrt(2401.0 * 20000)), std::sqrt(1.72e8 * 1.59e8), 1e-6 * 1.5e8);  // log-log in N
+  EXPECT_DOUBLE_EQ(table_speed(0.30, 2401), 2.34e8);  // clamped at the ends
+  EXPECT_DOUBLE_EQ(table_speed(0.90, 2401), 5.82e7);
+  EXPECT_DOUBLE_EQ(table_speed(0.80, 128), 1.72e8);
+  EXPECT_NEAR(table_speed(0.80, 1e6), 1.39e8, 1e-6 * 1.39e8);
   EXPECT_NE(SpeedModel{}.source().find("assumed"), std::string::npos);
 }
 
@@ -39,12 +39,12 @@ TEST(PlanSpeed, TableAtItsPointsBetweenAndBeyond) {
 // new run takes the ratio of the done runs of its nearest φ (the median over them).
 TEST(PlanSpeed, DoneRunsScaleTheTableAtTheNearestPhi) {
   SpeedModel m;
-  m.samples = {{0.80, 2401, 2 * 1.69e8}, {0.80, 20000, 2 * 1.43e8}, {0.80, 2401, 9e9},  // an outlier: the median ignores it
-               {0.84, 2401, 0.5 * 7.9e7}};
-  EXPECT_NEAR(m.speed(0.80, 2401), 2 * 1.69e8, 1);
+  m.samples = {{0.80, 2401, 2 * 1.72e8}, {0.80, 20000, 2 * 1.59e8}, {0.80, 2401, 9e9},  // an outlier: the median ignores it
+               {0.84, 2401, 0.5 * 8.67e7}};
+  EXPECT_NEAR(m.speed(0.80, 2401), 2 * 1.72e8, 1);
   EXPECT_NEAR(m.speed(0.81, 8000), 2 * table_speed(0.81, 8000), 1);
   EXPECT_NEAR(m.speed(0.84, 8000), 0.5 * table_speed(0.84, 8000), 1);
-  EXPECT_NEAR(m.speed(0.90, 2401), 0.5 * 5.34e7, 1);
+  EXPECT_NEAR(m.speed(0.90, 2401), 0.5 * 5.82e7, 1);
   EXPECT_NE(m.source().find("measured"), std::string::npos);
   EXPECT_NE(m.source().find("4 done run(s)"), std::string::npos);
 }
@@ -61,7 +61,7 @@ TEST(PlanSpeed, DoneRunRateIsPerCpuSecond) {
 }
 
 // A campaign over φ = 0.80 and 0.84 without a workspace: its core-hours are the table's, run by
-// run, and not those of one speed for both (the 0.84 run costs 2.1× the 0.80 one).
+// run, and not those of one speed for both (the 0.84 run costs 2.0× the 0.80 one).
 TEST(PlanSpeed, PlanCoreHoursAreTheSumOverRunsOfTheirOwnSpeed) {
   ScratchDir d;
   write_text(d / "c.json", R"({"name": "mix", "base": {"N": 2401, "strain_equil": 1, "strain_sample": 3, "tau_c": 1.11e-3},
