@@ -48,6 +48,9 @@ struct Case {
 };
 
 const Case cases[] = {
+    {"bi64", "bi N = 64, φ = 0.80, e = 0.9", 64, 0.80, 0.9, "bi"},
+    {"bi256", "bi N = 256, φ = 0.80, e = 0.9", 256, 0.80, 0.9, "bi"},
+    {"bi512", "bi N = 512, φ = 0.80, e = 0.9", 512, 0.80, 0.9, "bi"},
     {"bi2401", "bi N = 2401, φ = 0.80, e = 0.9", 2401, 0.80, 0.9, "bi"},
     {"bi2401m", "bi N = 2401, φ = 0.82, e = 0.9", 2401, 0.82, 0.9, "bi"},
     {"bi2401d", "bi N = 2401, φ = 0.84, e = 0.9", 2401, 0.84, 0.9, "bi"},
@@ -184,7 +187,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[a], "--pre-strain") && more) pre_strain = std::atof(argv[++a]);
     else {
       std::fprintf(stderr, "usage: bench_engine [--case NAME]... [--threads 1,2] [--particle-steps 4e8] [--write-lammps FILE] [--whole-run] [--skin 0.2] [--pre-strain 2]\n"
-                           "cases: bi2401 bi2401m bi2401d bi2401j mono2401 bi20000 bi200000\n");
+                           "cases: bi64 bi256 bi512 bi2401 bi2401m bi2401d bi2401j mono2401 bi20000 bi200000\n");
       return 2;
     }
   }

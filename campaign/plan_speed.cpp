@@ -27,8 +27,16 @@ constexpr std::array<std::array<double, 2>, 5> by_phi = {
     {{0.50, 2.34e8}, {0.80, 1.72e8}, {0.82, 1.45e8}, {0.84, 8.67e7}, {0.86, 5.82e7}}};
 // Rate at N relative to N = 2401 (bi φ = 0.80, same runs): 1.59e8 at 20000 (1.52e8–1.59e8;
 // 0.92), 1.39e8 at 200 000 (1.30e8–1.42e8; 0.81, the pair loop and builds reading memory).
-// Below 2401 there is no measurement: taken as 2401.
-constexpr std::array<std::array<double, 2>, 3> by_N = {{{2401, 1.0}, {20000, 1.59 / 1.72}, {200000, 1.39 / 1.72}}};
+// Below 2401, where each step's fixed costs weigh (bench cases bi64, bi256, bi512; four runs,
+// 21:37–21:40 UTC, against 1.67e8–1.69e8, median 1.69e8, for N = 2401 in three of them):
+// N = 64 1.41e8 (1.39e8–1.42e8), 256 1.61e8 (1.55e8–1.63e8), 512 1.635e8 (1.62e8–1.66e8).
+// Below 64 taken as at 64 (the box must hold three cells of the contact range).
+constexpr std::array<std::array<double, 2>, 6> by_N = {{{64, 1.41 / 1.69},
+                                                        {256, 1.61 / 1.69},
+                                                        {512, 1.635 / 1.69},
+                                                        {2401, 1.0},
+                                                        {20000, 1.59 / 1.72},
+                                                        {200000, 1.39 / 1.72}}};
 
 /// Piecewise-linear interpolation of log y in x (clamped), x increasing.
 template <std::size_t K>
@@ -55,7 +63,7 @@ double measured_rate(const nlohmann::json& summary, int threads) {
 }
 
 double table_speed(double phi, double N) {
-  std::array<std::array<double, 2>, 3> logN = by_N;
+  std::array<std::array<double, 2>, by_N.size()> logN = by_N;
   for (auto& row : logN) row[0] = std::log(row[0]);
   return log_interp(by_phi, phi) * log_interp(logN, std::log(std::max(N, 1.0)));
 }

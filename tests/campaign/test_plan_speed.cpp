@@ -30,7 +30,9 @@ TEST(PlanSpeed, TableAtItsPointsBetweenAndBeyond) {
   EXPECT_NEAR(table_speed(0.80, std::sqrt(2401.0 * 20000)), std::sqrt(1.72e8 * 1.59e8), 1e-6 * 1.5e8);  // log-log in N
   EXPECT_DOUBLE_EQ(table_speed(0.30, 2401), 2.34e8);  // clamped at the ends
   EXPECT_DOUBLE_EQ(table_speed(0.90, 2401), 5.82e7);
-  EXPECT_DOUBLE_EQ(table_speed(0.80, 128), 1.72e8);
+  EXPECT_NEAR(table_speed(0.80, 64), 1.72e8 * 1.41 / 1.69, 1e-6 * 1.4e8);  // small boxes: the step's fixed costs
+  EXPECT_NEAR(table_speed(0.80, 128), 1.72e8 * std::sqrt(1.41 / 1.69 * 1.61 / 1.69), 1e-6 * 1.5e8);
+  EXPECT_NEAR(table_speed(0.80, 16), table_speed(0.80, 64), 1e-6 * 1.4e8);
   EXPECT_NEAR(table_speed(0.80, 1e6), 1.39e8, 1e-6 * 1.39e8);
   EXPECT_NE(SpeedModel{}.source().find("assumed"), std::string::npos);
 }
