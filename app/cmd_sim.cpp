@@ -65,6 +65,16 @@ int cmd_sim(const SimOptions& o) {
     return 2;
   }
 
+  // A note, not an error: two threads were slower than one below ~4000 particles per thread
+  // on the 2-core VM measured (README "Threads and --jobs": whole runs at φ = 0.80, 0.90× at
+  // N = 5000, 1.27× at 10 000; a step's fork, barrier and join cost ~5 µs there).
+  constexpr int particles_per_thread_repaid = 4000;
+  if (p.threads > 1 && p.N < particles_per_thread_repaid * p.threads)
+    fmt::print(stderr,
+               "jamflow sim: note: threads = {} at N = {}: below ~{} particles per thread one thread was faster "
+               "where measured (README \"Threads and --jobs\"); the results do not depend on threads\n",
+               p.threads, p.N, particles_per_thread_repaid);
+
   sim::RunOptions ro;
   if (!o.out_dir.empty()) {
     const std::filesystem::path dir(o.out_dir);

@@ -52,3 +52,22 @@ TEST(Cli, BadOptionValueIsBadInput) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("huge"), std::string::npos) << r.err;
 }
+
+// threads > 1 on a box too small to repay them runs, with a note on stderr (not an error).
+TEST(Cli, SimNotesThreadsASmallBoxDoesNotRepay) {
+  const std::string run = "sim --set N=64 --set strain_equil=0 --set strain_sample=0.1 --set threads=";
+  auto two = run_command(jamflow_command(run + "2"));
+  EXPECT_EQ(two.exit_code, 0) << two.err;
+  EXPECT_NE(two.err.find("note: threads = 2 at N = 64"), std::string::npos) << two.err;
+  auto one = run_command(jamflow_command(run + "1"));
+  EXPECT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(one.err.find("note:"), std::string::npos) << one.err;
+  // The note's claim: the trajectory is the one-thread one, so T (a mean over it) has its bits.
+  auto block = [](const std::string& out, const std::string& key) {
+    const auto at = out.find("\"" + key + "\": {");
+    return at == std::string::npos ? std::string() : out.substr(at, out.find('}', at) - at);
+  };
+  EXPECT_FALSE(block(one.out, "T").empty()) << one.out;
+  EXPECT_EQ(block(one.out, "T"), block(two.out, "T"));
+  EXPECT_EQ(block(one.out, "Z"), block(two.out, "Z"));
+}
