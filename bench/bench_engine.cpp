@@ -55,6 +55,7 @@ const Case cases[] = {
     {"bi2401m", "bi N = 2401, φ = 0.82, e = 0.9", 2401, 0.82, 0.9, "bi"},
     {"bi2401d", "bi N = 2401, φ = 0.84, e = 0.9", 2401, 0.84, 0.9, "bi"},
     {"bi2401j", "bi N = 2401, φ = 0.86, e = 0.9", 2401, 0.86, 0.9, "bi"},
+    {"bi2401x", "bi N = 2401, φ = 0.90, e = 0.9", 2401, 0.90, 0.9, "bi"},
     {"mono2401", "mono N = 2401, φ = 0.50, e = 0.99", 2401, 0.50, 0.99, "mono"},
     {"bi20000", "bi N = 20000, φ = 0.80, e = 0.9", 20000, 0.80, 0.9, "bi"},
     {"bi200000", "bi N = 200000, φ = 0.80, e = 0.9", 200000, 0.80, 0.9, "bi"},
@@ -187,7 +188,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[a], "--pre-strain") && more) pre_strain = std::atof(argv[++a]);
     else {
       std::fprintf(stderr, "usage: bench_engine [--case NAME]... [--threads 1,2] [--particle-steps 4e8] [--write-lammps FILE] [--whole-run] [--skin 0.2] [--pre-strain 2]\n"
-                           "cases: bi64 bi256 bi512 bi2401 bi2401m bi2401d bi2401j mono2401 bi20000 bi200000\n");
+                           "cases: bi64 bi256 bi512 bi2401 bi2401m bi2401d bi2401j bi2401x mono2401 bi20000 bi200000\n");
       return 2;
     }
   }

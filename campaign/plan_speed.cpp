@@ -18,13 +18,15 @@ namespace {
 // 1.62e8–1.66e8, 0.96× the step rate, since the FIRE preparation of revision 6).
 // N = 2401: mono φ = 0.50 2.34e8 (2.24e8, 2.31e8, 2.34e8, 2.36e8, 2.39e8), bi φ = 0.80 1.72e8
 // (1.69e8–1.73e8), φ = 0.82 1.45e8 (1.42e8–1.48e8), φ = 0.84 8.67e7 (8.60e7–8.78e7), φ = 0.86
-// 5.82e7 (5.79e7–5.96e7); contacts per particle Z 0.04, 0.21, 0.52, 2.06, 3.62. The dispersity
+// 5.82e7 (5.79e7–5.96e7); contacts per particle Z 0.04, 0.21, 0.52, 2.06, 3.62. Above jamming,
+// bench case bi2401x (three runs, 21:43–21:45 UTC, alternating with φ = 0.86 at 5.83e7–5.93e7):
+// φ = 0.90 4.69e7 (4.68e7–4.72e7; Z 4.54, a list build every 25 steps). The dispersity
 // matters through φ alone here: what costs is the contacts per particle.
 // (Until 2026-12-21 the table was that of c5ca259 with 637b6c4's near jamming, 2026-12-12/13:
 // 2.31e8, 1.69e8, 1.46e8, 7.9e7, 5.34e7, and 0.85, 0.52 of the N = 2401 rate at N = 20000,
 // 200 000; before 2026-12-13 that of 78fedba.)
-constexpr std::array<std::array<double, 2>, 5> by_phi = {
-    {{0.50, 2.34e8}, {0.80, 1.72e8}, {0.82, 1.45e8}, {0.84, 8.67e7}, {0.86, 5.82e7}}};
+constexpr std::array<std::array<double, 2>, 6> by_phi = {
+    {{0.50, 2.34e8}, {0.80, 1.72e8}, {0.82, 1.45e8}, {0.84, 8.67e7}, {0.86, 5.82e7}, {0.90, 4.69e7}}};
 // Rate at N relative to N = 2401 (bi φ = 0.80, same runs): 1.59e8 at 20000 (1.52e8–1.59e8;
 // 0.92), 1.39e8 at 200 000 (1.30e8–1.42e8; 0.81, the pair loop and builds reading memory).
 // Below 2401, where each step's fixed costs weigh (bench cases bi64, bi256, bi512; four runs,
