@@ -31,6 +31,7 @@
 #include "sim/engine.hpp"
 #include "sim/failure_check.hpp"
 #include "sim/integrator.hpp"
+#include "sim/neighbour_list.hpp"
 #include "sim/lees_edwards_box.hpp"
 #include "sim/preparation.hpp"
 #include "sim/sampler.hpp"

@@ -65,7 +65,7 @@ double measured_rate(const nlohmann::json& summary, int threads) {
 }
 
 double table_speed(double phi, double N) {
-  std::array<std::array<double, 2>, by_N.size()> logN = by_N;
+  auto logN = by_N;
   for (auto& row : logN) row[0] = std::log(row[0]);
   return log_interp(by_phi, phi) * log_interp(logN, std::log(std::max(N, 1.0)));
 }

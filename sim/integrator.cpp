@@ -117,22 +117,12 @@ void leave_pending(State& s, double dt) {
   s.pending_half_dt = 0.5 * dt;
 }
 
-/// The build scratch of the calling thread, kept from build to build: a build then allocates
-/// nothing (its ~100 bytes per particle of vectors keep their capacity, and swap_sorted trades
-/// the state's arrays for the scratch's), where a fresh scratch took new pages each time —
-/// page faults, which take the memory-map lock the team's threads share. Taken before a
-/// parallel region and passed in: a thread_local named inside would be each thread's own.
-BuildScratch& build_scratch() {
-  static thread_local BuildScratch scratch;
-  return scratch;
-}
-
 PairSums serial_step(State& s, const SpringDashpot& law, double dt, bool virial, bool track, StepEnd end,
                      EndChecks* checks) {
   const int n = s.N;
   const BoxStep b = box_step(s, dt, kick_drift(s, take_pending(s), dt, 0, n));
   commit(s, b);
-  if (b.rebuild) build_neighbour_list_in_team(s, build_scratch());
+  if (b.rebuild) build_neighbour_list(s);
   if (track) s.list.begin_tracked_evaluation();
   const PairSums sums = pair_forces_all(s, pair_step(s, law.zeta, virial, track));
   if (end == StepEnd::kick_pending) {
@@ -167,7 +157,7 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
   std::vector<std::uint64_t> carry(checks ? threads : 0, 0);  // (no allocation on plain steps)
   bool committed = false;
   BoxStep taken{};
-  BuildScratch& scratch = build_scratch();  // the caller's, shared by the team when the list is rebuilt
+  BuildScratch& scratch = kept_build_scratch();  // the caller's, shared by the team when the list is rebuilt
 #pragma omp parallel num_threads(threads)
   {
 #pragma omp for schedule(static, 1)
@@ -236,12 +226,8 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
     if (track) s.list.begin_tracked_evaluation();  // the stamp was below 255: just the next one
   }
   if (end == StepEnd::kick_pending) leave_pending(s, dt);
-  PairSums sums = part[0];
-  for (int t = 1; t < threads; ++t) sums.add(part[t]);
-  return sums;
+  return summed_in_thread_order(part);
 }
-
-std::size_t kept_build_scratch_bytes() { return build_scratch().heap_bytes(); }
 
 void complete_kick(State& s) {
   if (!s.kick_pending) return;

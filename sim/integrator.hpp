@@ -37,10 +37,6 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
 /// of a step taken with StepEnd::velocities, bit for bit.
 void complete_kick(State& s);
 
-/// Heap bytes of the list-build scratch the calling thread keeps between builds (a step's
-/// rebuilds reuse it rather than allocate; part of a run's memory, bench_engine counts it).
-std::size_t kept_build_scratch_bytes();
-
 /// Forces at the current state (start of a run, or after the state was changed by hand).
 PairSums initial_forces(State& s, const SpringDashpot& law, bool track);
 

@@ -312,10 +312,14 @@ std::size_t BuildScratch::heap_bytes() const {
   return n;
 }
 
-void build_neighbour_list(State& s) {
-  BuildScratch b;
-  build_neighbour_list_in_team(s, b);
+BuildScratch& kept_build_scratch() {
+  static thread_local BuildScratch scratch;
+  return scratch;
 }
+
+std::size_t kept_build_scratch_bytes() { return kept_build_scratch().heap_bytes(); }
+
+void build_neighbour_list(State& s) { build_neighbour_list_in_team(s, kept_build_scratch()); }
 
 std::vector<std::pair<int, int>> brute_force_pairs(const State& s, double extra) {
   std::vector<std::pair<int, int>> out;

@@ -16,7 +16,7 @@ namespace jamflow::sim {
 /// Rebuilds s.list: re-sorts the particles by cell (memory locality; the arrays are permuted,
 /// s.id keeps the original numbers), collects every pair with r < σ_ij + skin, carries the
 /// contact flags of pairs that were touching over to the new list, and resets the drift
-/// accumulators. Deterministic: a function of the state only.
+/// accumulators. Deterministic: a function of the state only. Reuses kept_build_scratch().
 void build_neighbour_list(State& s);
 
 /// What the phases of a build share (cell grid, sorted old contacts, per-chunk pair lists).
@@ -39,9 +39,19 @@ struct BuildScratch {
   std::vector<std::int32_t> touching_i, touching_j, contact_start, contact_partner;
   std::vector<Part> parts;
 
-  /// Heap bytes its vectors hold (capacity), kept from build to build by the integrator.
+  /// Heap bytes its vectors hold (capacity).
   std::size_t heap_bytes() const;
 };
+
+/// The calling thread's scratch, kept from build to build: a build then allocates nothing
+/// (its ~100 bytes per particle of vectors keep their capacity, and swap_sorted trades the
+/// state's arrays for the scratch's), where a fresh scratch took new pages each time — page
+/// faults, which take the memory-map lock a team's threads share. build_neighbour_list uses
+/// it; a threaded step takes it before its parallel region and hands it to the team (a
+/// thread_local named inside would be each thread's own).
+BuildScratch& kept_build_scratch();
+/// Heap bytes of that scratch (part of a run's memory; bench_engine counts it).
+std::size_t kept_build_scratch_bytes();
 
 /// The same build by the threads of the enclosing OpenMP team (every thread calls it, with
 /// one shared scratch): the sort runs on one thread, the pair scan is cut into one chunk per

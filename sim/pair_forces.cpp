@@ -60,7 +60,7 @@ void assign_thread_pairs(State& s, int threads) {
   NeighbourList& list = s.list;
   const std::size_t interior = list.interior;
   // The interior segment is sorted by i (builds scan i in order), and j > i there.
-  list.own.assign(threads + 1, interior);
+  list.own.resize(threads + 1);
   for (int t = 0; t <= threads; ++t) {
     const std::int32_t lo = particles_begin(s.N, t, threads);
     list.own[t] = static_cast<std::size_t>(std::lower_bound(list.i.begin(), list.i.begin() + interior, lo) - list.i.begin());
@@ -108,9 +108,7 @@ PairSums compute_pair_forces(State& s, const SpringDashpot& law, bool virial, bo
       part[t] = pair_forces_owned(s, ps, t, threads);
     }
   }
-  PairSums sums = part[0];
-  for (int t = 1; t < threads; ++t) sums.add(part[t]);
-  return sums;
+  return summed_in_thread_order(part);
 }
 
 }  // namespace jamflow::sim

@@ -5,6 +5,7 @@
 // only when collisions are measured.
 
 #include <cstdint>
+#include <vector>
 
 #include "sim/contact_law.hpp"
 #include "sim/lees_edwards_box.hpp"
@@ -89,5 +90,12 @@ bool thread_pairs_current(const State& s, int threads);
 PairSums pair_forces_owned(State& s, const PairStep& ps, int t, int threads);
 /// The serial evaluation: every pair into s.fx, s.fy.
 PairSums pair_forces_all(State& s, const PairStep& ps);
+
+/// The threads' parts of one evaluation added in thread order (bit-identical for a given count).
+inline PairSums summed_in_thread_order(const std::vector<PairSums>& part) {
+  PairSums sums = part.front();
+  for (std::size_t t = 1; t < part.size(); ++t) sums.add(part[t]);
+  return sums;
+}
 
 }  // namespace jamflow::sim

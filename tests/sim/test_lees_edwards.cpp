@@ -146,7 +146,8 @@ TEST(NeighbourList, AScratchKeptFromBuildToBuildGivesAFreshScratchsList) {
   for (const State* next : {&a, &b, &a}) {
     for (const int team : {1, 2}) {
       State fresh = *next, reused = *next;
-      build_neighbour_list(fresh);
+      BuildScratch own;
+      build_neighbour_list_in_team(fresh, own);
 #pragma omp parallel num_threads(team)
       build_neighbour_list_in_team(reused, kept);
       EXPECT_EQ(fresh.list.i, reused.list.i) << next->N << ' ' << team;
