@@ -75,8 +75,8 @@ std::string loadavg() {
   return a;
 }
 
-template <class T>
-std::size_t bytes(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
+template <class T, class A>
+std::size_t bytes(const std::vector<T, A>& v) { return v.capacity() * sizeof(T); }
 
 /// Heap bytes a run holds: the state (per-particle arrays, the list) and the build scratch kept
 /// between builds.

@@ -43,7 +43,7 @@ void fill(hid_t f, const nlohmann::json& parameters, const Checkpoint& c) {
     h5::attr(g.id(), "gamma_dot", s.gamma_dot);
     h5::write(g.id(), "x", s.coordinate(0));  // as two arrays, as before the positions were interleaved
     h5::write(g.id(), "y", s.coordinate(1));
-    const std::pair<const char*, const std::vector<double>*> arrays[] = {
+    const std::pair<const char*, const ParticleArray*> arrays[] = {
         {"vx", &s.vx}, {"vy", &s.vy}, {"fx", &s.fx}, {"fy", &s.fy}, {"diameter", &s.diameter}, {"ux", &s.ux}, {"uy", &s.uy}};
     for (const auto& [name, v] : arrays) h5::write(g.id(), name, *v);
     h5::write(g.id(), "id", s.id);
@@ -116,13 +116,18 @@ Checkpoint read(const std::filesystem::path& path, const nlohmann::json& paramet
     s.L = h5::attr_double(g.id(), "L");
     s.offset = h5::attr_double(g.id(), "offset");
     s.gamma_dot = h5::attr_double(g.id(), "gamma_dot");
-    std::vector<double> x, y;
-    const std::pair<const char*, std::vector<double>*> arrays[] = {
-        {"x", &x}, {"y", &y}, {"vx", &s.vx}, {"vy", &s.vy}, {"fx", &s.fx},
-        {"fy", &s.fy}, {"diameter", &s.diameter}, {"ux", &s.ux}, {"uy", &s.uy}};
+    const auto read_particle_array = [&](const char* name) {
+      std::vector<double> v = h5::read_doubles(g.id(), name);
+      if (static_cast<int>(v.size()) != s.N) throw std::runtime_error(std::string("checkpoint: bad length of ") + name);
+      return v;
+    };
+    const std::vector<double> x = read_particle_array("x"), y = read_particle_array("y");
+    const std::pair<const char*, ParticleArray*> arrays[] = {{"vx", &s.vx}, {"vy", &s.vy}, {"fx", &s.fx},
+                                                             {"fy", &s.fy}, {"diameter", &s.diameter},
+                                                             {"ux", &s.ux}, {"uy", &s.uy}};
     for (const auto& [name, v] : arrays) {
-      *v = h5::read_doubles(g.id(), name);
-      if (static_cast<int>(v->size()) != s.N) throw std::runtime_error(std::string("checkpoint: bad length of ") + name);
+      const std::vector<double> read = read_particle_array(name);
+      v->assign(read.begin(), read.end());
     }
     s.set_positions(x, y);
     s.id = h5::read_ints(g.id(), "id");

@@ -37,7 +37,7 @@ inline std::uint64_t non_finite_carry(const State& s, int begin, int end) {
   constexpr std::uint64_t exponent = 0x7ff0000000000000ull, unit = 0x0010000000000000ull;
   std::uint64_t carry = 0;
   for (int k = 2 * begin; k < 2 * end; ++k) carry |= (std::bit_cast<std::uint64_t>(s.xy[k]) & exponent) + unit;
-  for (const std::vector<double>* v : {&s.vx, &s.vy})
+  for (const ParticleArray* v : {&s.vx, &s.vy})
     for (int k = begin; k < end; ++k) carry |= (std::bit_cast<std::uint64_t>((*v)[k]) & exponent) + unit;
   return carry & (1ull << 63);
 }
@@ -48,7 +48,7 @@ inline std::optional<Failure> first_non_finite(const State& s, long long step) {
   for (int axis = 0; axis < 2; ++axis)
     for (int k = 0; k < s.N; ++k)
       if (const double v = s.xy[2 * k + axis]; !std::isfinite(v)) return Failure{step, s.id[k], axis ? "y" : "x", v};
-  const std::pair<const char*, const std::vector<double>*> arrays[] = {{"vx", &s.vx}, {"vy", &s.vy}};
+  const std::pair<const char*, const ParticleArray*> arrays[] = {{"vx", &s.vx}, {"vy", &s.vy}};
   for (const auto& [name, v] : arrays)
     for (int k = 0; k < s.N; ++k)
       if (!std::isfinite((*v)[k])) return Failure{step, s.id[k], name, (*v)[k]};

@@ -19,7 +19,7 @@ hid_t checked(hid_t id, const std::string& what) {
 }
 
 template <class T>
-void write_vector(hid_t loc, const std::string& name, const std::vector<T>& v, hid_t type) {
+void write_vector(hid_t loc, const std::string& name, std::span<const T> v, hid_t type) {
   const hsize_t n = v.size();
   Handle space(checked(H5Screate_simple(1, &n, nullptr), "dataspace " + name), H5Sclose);
   Handle set(checked(H5Dcreate2(loc, name.c_str(), type, space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
@@ -87,13 +87,13 @@ Handle open_group(hid_t loc, const std::string& name) {
 }
 bool has_link(hid_t loc, const std::string& name) { return H5Lexists(loc, name.c_str(), H5P_DEFAULT) > 0; }
 
-void write(hid_t loc, const std::string& name, const std::vector<double>& v) {
+void write(hid_t loc, const std::string& name, std::span<const double> v) {
   write_vector(loc, name, v, H5T_NATIVE_DOUBLE);
 }
-void write(hid_t loc, const std::string& name, const std::vector<std::int32_t>& v) {
+void write(hid_t loc, const std::string& name, std::span<const std::int32_t> v) {
   write_vector(loc, name, v, H5T_NATIVE_INT32);
 }
-void write(hid_t loc, const std::string& name, const std::vector<std::uint8_t>& v) {
+void write(hid_t loc, const std::string& name, std::span<const std::uint8_t> v) {
   write_vector(loc, name, v, H5T_NATIVE_UINT8);
 }
 std::vector<double> read_doubles(hid_t loc, const std::string& name) {

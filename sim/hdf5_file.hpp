@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -36,9 +37,9 @@ Handle create_group(hid_t loc, const std::string& name);
 Handle open_group(hid_t loc, const std::string& name);
 bool has_link(hid_t loc, const std::string& name);
 
-void write(hid_t loc, const std::string& name, const std::vector<double>& v);
-void write(hid_t loc, const std::string& name, const std::vector<std::int32_t>& v);
-void write(hid_t loc, const std::string& name, const std::vector<std::uint8_t>& v);
+void write(hid_t loc, const std::string& name, std::span<const double> v);
+void write(hid_t loc, const std::string& name, std::span<const std::int32_t> v);
+void write(hid_t loc, const std::string& name, std::span<const std::uint8_t> v);
 std::vector<double> read_doubles(hid_t loc, const std::string& name);
 std::vector<std::int32_t> read_ints(hid_t loc, const std::string& name);
 std::vector<std::uint8_t> read_bytes(hid_t loc, const std::string& name);

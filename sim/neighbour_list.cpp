@@ -82,7 +82,7 @@ void sort_by_cell(const State& s, BuildScratch& b) {
 /// Phase 4 (positions [k0, k1) of the new order, any thread): the arrays gathered into the
 /// new order (swapped in by swap_sorted).
 void gather_sorted(const State& s, BuildScratch& b, int k0, int k1) {
-  const std::vector<double>* from[] = {&s.vx, &s.vy, &s.fx, &s.fy, &s.diameter};
+  const ParticleArray* from[] = {&s.vx, &s.vy, &s.fx, &s.fy, &s.diameter};
   for (int a = 0; a < 5; ++a)
     for (int k = k0; k < k1; ++k) b.sorted[a][k] = (*from[a])[b.order[k]];
   for (int k = k0; k < k1; ++k) b.sorted_xy[2 * k] = s.x(b.order[k]), b.sorted_xy[2 * k + 1] = s.y(b.order[k]);
@@ -116,7 +116,7 @@ bool was_touching(const BuildScratch& b, std::int32_t p, std::int32_t q) {
 }
 
 void swap_sorted(State& s, BuildScratch& b) {
-  std::vector<double>* to[] = {&s.vx, &s.vy, &s.fx, &s.fy, &s.diameter};
+  ParticleArray* to[] = {&s.vx, &s.vy, &s.fx, &s.fy, &s.diameter};
   for (int a = 0; a < 5; ++a) to[a]->swap(b.sorted[a]);
   s.xy.swap(b.sorted_xy);
   s.id.swap(b.sorted_id);

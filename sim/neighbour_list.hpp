@@ -31,8 +31,11 @@ struct BuildScratch {
   bool use_cells = false;
   std::vector<int> cell, cell_start, sorted_cell;
   std::vector<std::int32_t> order, sorted_id;  ///< the cell sort: new position k holds old order[k]
-  std::vector<double> sorted[5];               ///< vx, vy, fx, fy, diameter in the new order
-  std::vector<double> sorted_xy;               ///< the positions (State::xy) in the new order
+  /// vx, vy, fx, fy, diameter in the new order (swapped with the state's: the same colours).
+  ParticleArray sorted[5] = {particle_array(ArrayColour::vx), particle_array(ArrayColour::vy),
+                             particle_array(ArrayColour::fx), particle_array(ArrayColour::fy),
+                             particle_array(ArrayColour::diameter)};
+  ParticleArray sorted_xy = particle_array(ArrayColour::xy);  ///< the positions (State::xy) in the new order
   /// The pairs touching before the build (old particle numbers), and the same in the new order
   /// as rows: the partners q > p of new particle p are contact_partner[contact_start[p] …
   /// contact_start[p + 1]) (a lookup per new pair, not a search).

@@ -20,7 +20,7 @@
 namespace jamflow::sim::JAMFLOW_PAIR_LOOP_NS {
 
 /// Two doubles in one SSE register: (x, y) of a particle, loaded and subtracted at once.
-/// may_alias: the storage is a std::vector<double>.
+/// may_alias: the storage is an array of double (State::xy).
 typedef double v2d __attribute__((vector_size(16), may_alias));
 
 /// Pairs [begin, end) of the list, forces added into fx, fy (Owned: only those on `owned`

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/particle_array.hpp"
+
 namespace jamflow::sim {
 
 /// Half Verlet list (i < j in the current particle order) with per-pair contact flags.
@@ -70,9 +72,14 @@ struct State {
   /// The positions, x and y interleaved (xy[2k], xy[2k + 1]): the pair loop loads a particle's
   /// in one 16-byte load from one cache line, and the drift streams one array, not two plus a
   /// packed copy (at N = 200 000, where every step streams from memory, that is what costs).
-  std::vector<double> xy;
-  std::vector<double> vx, vy, fx, fy, diameter;
-  std::vector<double> ux, uy;  ///< non-affine displacement since the last list build
+  /// Each array starts at its own offset within a page (particle_array.hpp: the loops that
+  /// stream them together would otherwise meet in the same cache sets).
+  ParticleArray xy = particle_array(ArrayColour::xy);
+  ParticleArray vx = particle_array(ArrayColour::vx), vy = particle_array(ArrayColour::vy);
+  ParticleArray fx = particle_array(ArrayColour::fx), fy = particle_array(ArrayColour::fy);
+  ParticleArray diameter = particle_array(ArrayColour::diameter);
+  /// Non-affine displacement since the last list build.
+  ParticleArray ux = particle_array(ArrayColour::ux), uy = particle_array(ArrayColour::uy);
   std::vector<std::int32_t> id;  ///< original particle number (arrays are re-sorted by cell)
   NeighbourList list;
   int threads = 1;  ///< OpenMP threads for the pair and integration loops (a parameter, not state)

@@ -24,3 +24,5 @@ jamflow_test(test_sim_blocking_plateau SOURCES test_blocking_plateau.cpp LIBS ja
 jamflow_test(test_sim_error_flags SOURCES test_error_flags.cpp LIBS jamflow_sim LABELS sim)
 # The adaptive stop's rule on AR(1) series: where it stops and whether its error covers the truth.
 jamflow_test(test_sim_adaptive_stop SOURCES test_adaptive_stop.cpp LIBS jamflow_sim GSL::gsl LABELS sim)
+# The per-particle arrays start on different cache sets, through list builds and copies.
+jamflow_test(test_sim_particle_array SOURCES test_particle_array.cpp LIBS jamflow_sim GSL::gsl LABELS sim)

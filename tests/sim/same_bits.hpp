@@ -3,13 +3,15 @@
 // and NaN unequal to itself).
 
 #include <cstring>
+#include <span>
 #include <vector>
 
 namespace jamflow::sim::testing {
 
 inline bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-inline bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+/// Equal lengths and equal bits (std::vector<double> or the state's ParticleArray).
+inline bool same_bits(std::span<const double> a, std::span<const double> b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 

@@ -70,7 +70,7 @@ Evaluation random_disks(double phi, int threads, PairPass pass) {
   for (int k = 0; k < s.N; ++k) s.x(k) += 1e-3 * std::sin(k);  // some contacts end, some begin
   Evaluation e;
   e.sums = compute_pair_forces(s, SpringDashpot{0.3}, true, true, pass);
-  e.fx = s.fx, e.fy = s.fy;
+  e.fx.assign(s.fx.begin(), s.fx.end()), e.fy.assign(s.fy.begin(), s.fy.end());
   return e;
 }
 

@@ -1,0 +1,79 @@
+#pragma once
+// Storage of the per-particle arrays (State::vx, vy, fx, fy, diameter, ux, uy, xy): a
+// std::vector whose allocator starts each array at its own offset within a page.
+//
+// Why: arrays of more than 128 kB come from mmap, page-aligned plus 16 bytes, so all of them
+// start at the same offset modulo 4096 and element k of every array maps to the same L1 set
+// (and the same L2 sets). The kick and drift streams eight of them in lockstep — as many as an
+// L1 set has ways. Measured before this allocator (N = 20000, one thread): the kick and drift
+// took 45 µs per step with the arrays so aligned against 35 µs with them staggered by the heap,
+// 1.44e8 against 1.58e8 particle-steps/s for the whole step. The offset is the array's colour
+// (its role in State) times 512 bytes, so the eight arrays fall on eight different set groups
+// for any N; the colour travels with the buffer when vectors are swapped (the list build swaps
+// the state's arrays with its scratch's, which have the same colours), and any allocator can
+// free any buffer (the offset is stored in front of it).
+
+#include <cstddef>
+#include <cstdint>
+#include <new>
+#include <type_traits>
+#include <vector>
+
+namespace jamflow::sim {
+
+/// The role of a per-particle array, which sets where in a page it starts.
+enum class ArrayColour : int { vx, vy, fx, fy, diameter, ux, uy, xy };
+
+template <class T>
+struct StaggeredAllocator {
+  using value_type = T;
+  using propagate_on_container_copy_assignment = std::true_type;
+  using propagate_on_container_move_assignment = std::true_type;
+  using propagate_on_container_swap = std::true_type;
+
+  int colour = 0;
+
+  StaggeredAllocator() = default;
+  explicit StaggeredAllocator(ArrayColour c) : colour(static_cast<int>(c)) {}
+  template <class U>
+  StaggeredAllocator(const StaggeredAllocator<U>& other) : colour(other.colour) {}  // NOLINT: rebinding
+
+  static constexpr std::size_t page = 4096;
+  /// Below this an array comes from the heap as usual (small arrays are not page-aligned there).
+  static constexpr std::size_t small_bytes = 32 * 1024;
+
+  T* allocate(std::size_t n) {
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < small_bytes) return static_cast<T*>(::operator new(bytes));
+    // 64 bytes in front hold the offset (and keep the array 64-byte aligned).
+    const std::size_t offset = 64 + 512 * static_cast<std::size_t>(colour % 8);
+    auto* base = static_cast<std::byte*>(::operator new(bytes + offset, std::align_val_t{page}));
+    std::byte* start = base + offset;
+    *reinterpret_cast<std::size_t*>(start - sizeof(std::size_t)) = offset;
+    return reinterpret_cast<T*>(start);
+  }
+
+  void deallocate(T* p, std::size_t n) noexcept {
+    if (n * sizeof(T) < small_bytes) {
+      ::operator delete(p);
+      return;
+    }
+    auto* start = reinterpret_cast<std::byte*>(p);
+    const std::size_t offset = *reinterpret_cast<const std::size_t*>(start - sizeof(std::size_t));
+    ::operator delete(start - offset, std::align_val_t{page});
+  }
+
+  /// Any allocator frees any buffer (the offset is in front of it): vectors of different
+  /// colours can be moved and swapped freely.
+  template <class U>
+  bool operator==(const StaggeredAllocator<U>&) const noexcept {
+    return true;
+  }
+};
+
+using ParticleArray = std::vector<double, StaggeredAllocator<double>>;
+
+/// An empty array of the given role.
+inline ParticleArray particle_array(ArrayColour c) { return ParticleArray(StaggeredAllocator<double>(c)); }
+
+}  // namespace jamflow::sim
