@@ -27,8 +27,12 @@ namespace {
 // 200 000; before 2026-12-13 that of 78fedba.)
 constexpr std::array<std::array<double, 2>, 6> by_phi = {
     {{0.50, 2.34e8}, {0.80, 1.72e8}, {0.82, 1.45e8}, {0.84, 8.67e7}, {0.86, 5.82e7}, {0.90, 4.69e7}}};
-// Rate at N relative to N = 2401 (bi φ = 0.80, same runs): 1.59e8 at 20000 (1.52e8–1.59e8;
-// 0.92), 1.39e8 at 200 000 (1.30e8–1.42e8; 0.81, the pair loop and builds reading memory).
+// Rate at N relative to N = 2401 (bi φ = 0.80, same runs): 1.39e8 at 200 000 (1.30e8–1.42e8;
+// 0.81, the pair loop and builds reading memory). At 20000 0.98 since d3d43fb (the
+// per-particle arrays on different cache sets): 1.68e8 against 1.71e8 at N = 2401, medians of
+// five runs of every case, 2026-12-21 23:31–23:37 UTC (N = 20000 1.67e8–1.71e8; the other
+// cases within 3 % of the values here, N = 200 000 1.24e8–1.46e8, median 1.37e8: unchanged);
+// before, 1.59e8 (1.52e8–1.59e8; 0.92).
 // Below 2401, where each step's fixed costs weigh (bench cases bi64, bi256, bi512; four runs,
 // 21:37–21:40 UTC, against 1.67e8–1.69e8, median 1.69e8, for N = 2401 in three of them):
 // N = 64 1.41e8 (1.39e8–1.42e8), 256 1.61e8 (1.55e8–1.63e8), 512 1.635e8 (1.62e8–1.66e8).
@@ -37,7 +41,7 @@ constexpr std::array<std::array<double, 2>, 6> by_N = {{{64, 1.41 / 1.69},
                                                         {256, 1.61 / 1.69},
                                                         {512, 1.635 / 1.69},
                                                         {2401, 1.0},
-                                                        {20000, 1.59 / 1.72},
+                                                        {20000, 1.68 / 1.71},
                                                         {200000, 1.39 / 1.72}}};
 
 /// Piecewise-linear interpolation of log y in x (clamped), x increasing.

@@ -26,10 +26,10 @@ TEST(PlanSpeed, TableAtItsPointsBetweenAndBeyond) {
   EXPECT_NEAR(table_speed(0.88, 2401), std::sqrt(5.82e7 * 4.69e7), 1e-6 * 5e7);
   EXPECT_NEAR(table_speed(0.83, 2401), std::sqrt(1.45e8 * 8.67e7), 1e-6 * 1e8);  // log-linear in φ
   EXPECT_NEAR(table_speed(0.65, 2401), std::sqrt(2.34e8 * 1.72e8), 1e-6 * 2e8);
-  EXPECT_NEAR(table_speed(0.80, 20000), 1.59e8, 1e-6 * 1.59e8);
+  EXPECT_NEAR(table_speed(0.80, 20000), 1.72e8 * 1.68 / 1.71, 1e-6 * 1.7e8);
   EXPECT_NEAR(table_speed(0.80, 200000), 1.39e8, 1e-6 * 1.39e8);
-  EXPECT_NEAR(table_speed(0.84, 20000), 8.67e7 * 1.59 / 1.72, 1e-6 * 7e7);  // φ and N factorise
-  EXPECT_NEAR(table_speed(0.80, std::sqrt(2401.0 * 20000)), std::sqrt(1.72e8 * 1.59e8), 1e-6 * 1.5e8);  // log-log in N
+  EXPECT_NEAR(table_speed(0.84, 20000), 8.67e7 * 1.68 / 1.71, 1e-6 * 7e7);  // φ and N factorise
+  EXPECT_NEAR(table_speed(0.80, std::sqrt(2401.0 * 20000)), std::sqrt(1.72e8 * 1.72e8 * 1.68 / 1.71), 1e-6 * 1.5e8);  // log-log in N
   EXPECT_DOUBLE_EQ(table_speed(0.30, 2401), 2.34e8);  // clamped at the ends
   EXPECT_DOUBLE_EQ(table_speed(0.95, 2401), 4.69e7);
   EXPECT_NEAR(table_speed(0.80, 64), 1.72e8 * 1.41 / 1.69, 1e-6 * 1.4e8);  // small boxes: the step's fixed costs
@@ -43,7 +43,7 @@ TEST(PlanSpeed, TableAtItsPointsBetweenAndBeyond) {
 // new run takes the ratio of the done runs of its nearest φ (the median over them).
 TEST(PlanSpeed, DoneRunsScaleTheTableAtTheNearestPhi) {
   SpeedModel m;
-  m.samples = {{0.80, 2401, 2 * 1.72e8}, {0.80, 20000, 2 * 1.59e8}, {0.80, 2401, 9e9},  // an outlier: the median ignores it
+  m.samples = {{0.80, 2401, 2 * 1.72e8}, {0.80, 20000, 2 * 1.72e8 * 1.68 / 1.71}, {0.80, 2401, 9e9},  // an outlier: the median ignores it
                {0.84, 2401, 0.5 * 8.67e7}};
   EXPECT_NEAR(m.speed(0.80, 2401), 2 * 1.72e8, 1);
   EXPECT_NEAR(m.speed(0.81, 8000), 2 * table_speed(0.81, 8000), 1);
