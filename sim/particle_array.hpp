@@ -9,9 +9,10 @@
 // took 45 µs per step with the arrays so aligned against 35 µs with them staggered by the heap,
 // 1.44e8 against 1.58e8 particle-steps/s for the whole step. The offset is the array's colour
 // (its role in State) times 512 bytes, so the eight arrays fall on eight different set groups
-// for any N; the colour travels with the buffer when vectors are swapped (the list build swaps
-// the state's arrays with its scratch's, which have the same colours), and any allocator can
-// free any buffer (the offset is stored in front of it).
+// for any N. A vector keeps its role through copies, moves and swaps (the allocator does not
+// propagate); a buffer swapped in keeps the offset it was allocated with, which is the same
+// role's for the list build's scratch arrays (they have the state's roles). Any allocator can
+// free any buffer: the offset is stored in front of it.
 
 #include <cstddef>
 #include <cstdint>
@@ -27,9 +28,11 @@ enum class ArrayColour : int { vx, vy, fx, fy, diameter, ux, uy, xy };
 template <class T>
 struct StaggeredAllocator {
   using value_type = T;
-  using propagate_on_container_copy_assignment = std::true_type;
-  using propagate_on_container_move_assignment = std::true_type;
-  using propagate_on_container_swap = std::true_type;
+  // The role stays with the vector (std::allocator_traits' defaults, spelled out): every
+  // allocator compares equal, so buffers still move and swap freely between roles.
+  using propagate_on_container_copy_assignment = std::false_type;
+  using propagate_on_container_move_assignment = std::false_type;
+  using propagate_on_container_swap = std::false_type;
 
   int colour = 0;
 
