@@ -75,8 +75,9 @@ std::string loadavg() {
   return a;
 }
 
-template <class T, class A>
-std::size_t bytes(const std::vector<T, A>& v) { return v.capacity() * sizeof(T); }
+template <class T>
+std::size_t bytes(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
+std::size_t bytes(const ParticleArray& v) { return heap_bytes(v); }  // with its offset in the page
 
 /// Heap bytes a run holds: the state (per-particle arrays, the list) and the build scratch kept
 /// between builds.

@@ -42,8 +42,10 @@ struct StaggeredAllocator {
   StaggeredAllocator(const StaggeredAllocator<U>& other) : colour(other.colour) {}  // NOLINT: rebinding
 
   static constexpr std::size_t page = 4096;
-  /// Below this an array comes from the heap as usual (small arrays are not page-aligned there).
-  static constexpr std::size_t small_bytes = 32 * 1024;
+  /// Below this an array comes from the heap as usual. From 4 kB up the arrays of a N ≥ 512 box
+  /// are staggered too: on the heap they sit 8N + 16 bytes apart, the same set for N a multiple
+  /// of 512 (whole runs at N = 1024, 2048, 3072: +9–12 % staggered; README "Engine of d3d43fb").
+  static constexpr std::size_t small_bytes = 4 * 1024;
 
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
@@ -66,6 +68,13 @@ struct StaggeredAllocator {
     ::operator delete(start - offset, std::align_val_t{page});
   }
 
+  /// Bytes in front of the buffer `p` of capacity n (its offset into the page; glibc returns
+  /// the alignment's leading pad to the heap, so this is what the staggering costs).
+  static std::size_t padding_bytes(const T* p, std::size_t n) noexcept {
+    if (p == nullptr || n * sizeof(T) < small_bytes) return 0;
+    return *reinterpret_cast<const std::size_t*>(reinterpret_cast<const std::byte*>(p) - sizeof(std::size_t));
+  }
+
   /// Any allocator frees any buffer (the offset is in front of it): vectors of different
   /// colours can be moved and swapped freely.
   template <class U>
@@ -75,6 +84,11 @@ struct StaggeredAllocator {
 };
 
 using ParticleArray = std::vector<double, StaggeredAllocator<double>>;
+
+/// Heap bytes an array holds: its capacity and the offset in front of it.
+inline std::size_t heap_bytes(const ParticleArray& v) {
+  return v.capacity() * sizeof(double) + StaggeredAllocator<double>::padding_bytes(v.data(), v.capacity());
+}
 
 /// An empty array of the given role.
 inline ParticleArray particle_array(ArrayColour c) { return ParticleArray(StaggeredAllocator<double>(c)); }

@@ -39,6 +39,8 @@ void expect_staggered(const State& s) {
 }
 
 TEST(ParticleArrays, StartOnDifferentCacheSetsAfterBuildsAndCopies) {
+  // 8 kB arrays: on the heap 8N + 16 bytes apart, which is 16 modulo a page for N = 1024.
+  expect_staggered(jamflow::sim::testing::random_state(1024, 0.80, 5));
   State s = jamflow::sim::testing::random_state(20000, 0.80, 5);  // 160 kB arrays: from mmap
   expect_staggered(s);
   jamflow::sim::build_neighbour_list(s);  // swaps vx … diameter and xy with the scratch's
@@ -55,7 +57,7 @@ TEST(ParticleArrays, StartOnDifferentCacheSetsAfterBuildsAndCopies) {
 TEST(ParticleArrays, AnyArrayFreesAnyOtherAndKeepsItsValues) {
   // Large (staggered) and small (plain heap) buffers moved, swapped and grown across colours;
   // a buffer freed by the wrong rule would crash or be reported by the sanitizer build.
-  for (std::size_t n : {std::size_t{100}, std::size_t{20000}}) {
+  for (std::size_t n : {std::size_t{100}, std::size_t{20000}}) {  // 800 B (plain heap) and 160 kB
     ParticleArray a = jamflow::sim::particle_array(ArrayColour::vx);
     ParticleArray b = jamflow::sim::particle_array(ArrayColour::uy);
     for (std::size_t k = 0; k < n; ++k) a.push_back(static_cast<double>(k)), b.push_back(-static_cast<double>(k));
@@ -66,6 +68,8 @@ TEST(ParticleArrays, AnyArrayFreesAnyOtherAndKeepsItsValues) {
     EXPECT_EQ(a[n / 2], static_cast<double>(n / 2));
     b = std::move(a);
     b.resize(n + 10000, 1.5);  // reallocation: for n = 100 from a small buffer into a large one
+    EXPECT_EQ(jamflow::sim::heap_bytes(b),
+              b.capacity() * sizeof(double) + 64 + 512 * static_cast<std::size_t>(ArrayColour::uy));
     EXPECT_EQ(b[n - 1], static_cast<double>(n - 1));
     EXPECT_EQ(b[n + 9999], 1.5);
     b.shrink_to_fit();
