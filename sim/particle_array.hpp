@@ -7,9 +7,10 @@
 // (and the same L2 sets). The kick and drift streams eight of them in lockstep — as many as an
 // L1 set has ways. Measured before this allocator (N = 20000, one thread): the kick and drift
 // took 45 µs per step with the arrays so aligned against 35 µs with them staggered by the heap,
-// 1.44e8 against 1.58e8 particle-steps/s for the whole step. The offset is the array's colour
-// (its role in State) times 512 bytes, so the eight arrays fall on eight different set groups
-// for any N. A vector keeps its role through copies, moves and swaps (the allocator does not
+// 1.44e8 against 1.58e8 particle-steps/s for the whole step. Smaller arrays come from the heap,
+// 8N + 16 bytes apart: the same sets again whenever N is a multiple of 512. The offset is 64
+// bytes plus the array's colour (its role in State) times 512, so the eight arrays fall on
+// eight different set groups for any N. A vector keeps its role through copies, moves and swaps (the allocator does not
 // propagate); a buffer swapped in keeps the offset it was allocated with, which is the same
 // role's for the list build's scratch arrays (they have the state's roles). Any allocator can
 // free any buffer: the offset is stored in front of it.
