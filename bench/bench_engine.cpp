@@ -75,18 +75,16 @@ std::string loadavg() {
   return a;
 }
 
-template <class T>
-std::size_t bytes(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
-std::size_t bytes(const ParticleArray& v) { return heap_bytes(v); }  // with its offset in the page
 
 /// Heap bytes a run holds: the state (per-particle arrays, the list) and the build scratch kept
 /// between builds.
 std::size_t state_bytes(const State& s) {
   std::size_t b = 0;
   for (const auto* v : {&s.xy, &s.vx, &s.vy, &s.fx, &s.fy, &s.diameter, &s.ux, &s.uy})
-    b += bytes(*v);
-  b += bytes(s.id) + bytes(s.list.i) + bytes(s.list.j) + bytes(s.list.in_contact) + bytes(s.list.image) +
-       bytes(s.list.range2) + bytes(s.list.incoming) + bytes(s.list.own) + kept_build_scratch_bytes();
+    b += heap_bytes(*v);
+  b += heap_bytes(s.id) + heap_bytes(s.list.i) + heap_bytes(s.list.j) + heap_bytes(s.list.in_contact) +
+       heap_bytes(s.list.image) + heap_bytes(s.list.range2) + heap_bytes(s.list.incoming) +
+       heap_bytes(s.list.own) + kept_build_scratch_bytes();
   return b;
 }
 

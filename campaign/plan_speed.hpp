@@ -19,7 +19,7 @@ struct SpeedSample {
 };
 
 /// Built-in single-core rate (particle-steps per CPU second) of a run at φ and N: bench_engine's
-/// sheared steps on the quiet machine, engine of 2f3acb6 (README "Speed"), τ_c* = 1.11e-3,
+/// sheared steps on the quiet machine, engine of 35df121 (README "Speed"), τ_c* = 1.11e-3,
 /// Δt = 0.2, skin 0.2. Log-linear in φ between the measured points, log-log in N, clamped at the
 /// table's ends.
 double table_speed(double phi, double N);

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
 
 #include <omp.h>
 
@@ -304,10 +303,7 @@ void build_neighbour_list_in_team(State& s, BuildScratch& b) {
 }
 
 std::size_t BuildScratch::heap_bytes() const {
-  auto bytes = [](const auto& v) {
-    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, ParticleArray>) return jamflow::sim::heap_bytes(v);
-    else return v.capacity() * sizeof(v[0]);
-  };
+  auto bytes = [](const auto& v) { return jamflow::sim::heap_bytes(v); };
   std::size_t n = bytes(cell) + bytes(cell_start) + bytes(sorted_cell) + bytes(order) + bytes(sorted_id) +
                   bytes(sorted_xy) + bytes(touching_i) + bytes(touching_j) + bytes(contact_start) +
                   bytes(contact_partner) + bytes(parts);

@@ -10,13 +10,12 @@
 // 1.44e8 against 1.58e8 particle-steps/s for the whole step. Smaller arrays come from the heap,
 // 8N + 16 bytes apart: the same sets again whenever N is a multiple of 512. The offset is 64
 // bytes plus the array's colour (its role in State) times 512, so the eight arrays fall on
-// eight different set groups for any N. A vector keeps its role through copies, moves and swaps (the allocator does not
-// propagate); a buffer swapped in keeps the offset it was allocated with, which is the same
-// role's for the list build's scratch arrays (they have the state's roles). Any allocator can
-// free any buffer: the offset is stored in front of it.
+// eight different set groups for any N. A vector keeps its role through copies, moves and
+// swaps (the allocator does not propagate); a buffer swapped in keeps the offset it was
+// allocated with, which is the same role's for the list build's scratch arrays (they have the
+// state's roles). Any allocator can free any buffer: the offset is stored in front of it.
 
 #include <cstddef>
-#include <cstdint>
 #include <new>
 #include <type_traits>
 #include <vector>
@@ -47,10 +46,12 @@ struct StaggeredAllocator {
   /// are staggered too: on the heap they sit 8N + 16 bytes apart, the same set for N a multiple
   /// of 512 (whole runs at N = 1024, 2048, 3072: +9–12 % staggered; README "Engine of d3d43fb").
   static constexpr std::size_t small_bytes = 4 * 1024;
+  /// Whether a buffer of n elements is staggered (allocate, deallocate and padding_bytes agree).
+  static constexpr bool staggered(std::size_t n) noexcept { return n * sizeof(T) >= small_bytes; }
 
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
-    if (bytes < small_bytes) return static_cast<T*>(::operator new(bytes));
+    if (!staggered(n)) return static_cast<T*>(::operator new(bytes));
     // 64 bytes in front hold the offset (and keep the array 64-byte aligned).
     const std::size_t offset = 64 + 512 * static_cast<std::size_t>(colour % 8);
     auto* base = static_cast<std::byte*>(::operator new(bytes + offset, std::align_val_t{page}));
@@ -60,7 +61,7 @@ struct StaggeredAllocator {
   }
 
   void deallocate(T* p, std::size_t n) noexcept {
-    if (n * sizeof(T) < small_bytes) {
+    if (!staggered(n)) {
       ::operator delete(p);
       return;
     }
@@ -72,7 +73,7 @@ struct StaggeredAllocator {
   /// Bytes in front of the buffer `p` of capacity n (its offset into the page; glibc returns
   /// the alignment's leading pad to the heap, so this is what the staggering costs).
   static std::size_t padding_bytes(const T* p, std::size_t n) noexcept {
-    if (p == nullptr || n * sizeof(T) < small_bytes) return 0;
+    if (p == nullptr || !staggered(n)) return 0;
     return *reinterpret_cast<const std::size_t*>(reinterpret_cast<const std::byte*>(p) - sizeof(std::size_t));
   }
 
@@ -86,7 +87,12 @@ struct StaggeredAllocator {
 
 using ParticleArray = std::vector<double, StaggeredAllocator<double>>;
 
-/// Heap bytes an array holds: its capacity and the offset in front of it.
+/// Heap bytes a vector holds (its capacity); for a ParticleArray also the offset in front of it.
+/// The one count of a run's memory (the build scratch's and bench_engine's).
+template <class T, class A>
+std::size_t heap_bytes(const std::vector<T, A>& v) {
+  return v.capacity() * sizeof(T);
+}
 inline std::size_t heap_bytes(const ParticleArray& v) {
   return v.capacity() * sizeof(double) + StaggeredAllocator<double>::padding_bytes(v.data(), v.capacity());
 }
