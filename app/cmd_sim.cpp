@@ -65,10 +65,10 @@ int cmd_sim(const SimOptions& o) {
     return 2;
   }
 
-  // A note, not an error: two threads were slower than one below ~4000 particles per thread
-  // on the 2-core VM measured (README "Threads and --jobs": whole runs at φ = 0.80, 0.90× at
-  // N = 5000, 1.27× at 10 000; a step's fork, barrier and join cost ~5 µs there).
-  constexpr int particles_per_thread_repaid = 4000;
+  // A note, not an error: two threads were slower than one below ~200 particles per thread
+  // on the 2-core VM measured (README "Threads and --jobs": whole runs at φ = 0.80 with the
+  // run's own team, step_team.hpp: 0.87× at N = 256, 1.05–1.14× at 512, 1.40× at 1024).
+  constexpr int particles_per_thread_repaid = 200;
   if (p.threads > 1 && p.N < particles_per_thread_repaid * p.threads)
     fmt::print(stderr,
                "jamflow sim: note: threads = {} at N = {}: below ~{} particles per thread one thread was faster "

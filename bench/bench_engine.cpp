@@ -35,6 +35,7 @@
 #include "sim/lees_edwards_box.hpp"
 #include "sim/preparation.hpp"
 #include "sim/sampler.hpp"
+#include "sim/step_team.hpp"
 
 using namespace jamflow::sim;
 
@@ -112,21 +113,23 @@ struct Row {
   long long nZ = 0;
   const double c0 = cpu_seconds();
   const auto w0 = std::chrono::steady_clock::now();
-  for (long long k = 1; k <= steps; ++k) {
-    const bool sample = k % p.sample_every == 0;
-    // As run() does: the second half kick left to the next step unless the velocities are read.
-    EndChecks checks;
-    checks.kinetics = sampler.needs_kinetics();
-    const PairSums sums = velocity_verlet_step(s, law, p.dt, sample, true,
-                                               sample ? StepEnd::velocities : StepEnd::kick_pending, &checks);
-    sampler.new_contacts += sums.new_contacts;
-    if (sums.worst_overlap > max_overlap_ratio) std::fprintf(stderr, "overlap failure at step %lld\n", k);
-    if (sample) {
-      if (checks.non_finite) std::fprintf(stderr, "non-finite state at step %lld\n", k);
-      sampler.sample(s, sums, p.dt * p.sample_every, &checks.peculiar);
-      Zsum += 2.0 * static_cast<double>(sums.contacts) / s.N, ++nZ;
+  with_team(p.threads, [&] {  // as run() does: one team for all the steps
+    for (long long k = 1; k <= steps; ++k) {
+      const bool sample = k % p.sample_every == 0;
+      // As run() does: the second half kick left to the next step unless the velocities are read.
+      EndChecks checks;
+      checks.kinetics = sampler.needs_kinetics();
+      const PairSums sums = velocity_verlet_step(s, law, p.dt, sample, true,
+                                                 sample ? StepEnd::velocities : StepEnd::kick_pending, &checks);
+      sampler.new_contacts += sums.new_contacts;
+      if (sums.worst_overlap > max_overlap_ratio) std::fprintf(stderr, "overlap failure at step %lld\n", k);
+      if (sample) {
+        if (checks.non_finite) std::fprintf(stderr, "non-finite state at step %lld\n", k);
+        sampler.sample(s, sums, p.dt * p.sample_every, &checks.peculiar);
+        Zsum += 2.0 * static_cast<double>(sums.contacts) / s.N, ++nZ;
+      }
     }
-  }
+  });
   complete_kick(s);
   const double cpu = cpu_seconds() - c0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();

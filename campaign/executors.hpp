@@ -36,10 +36,11 @@ nlohmann::json run_label(const std::set<std::string>& keys, const nlohmann::json
 std::vector<std::string> worker_arguments(const std::filesystem::path& binary, const std::filesystem::path& ws,
                                           double checkpoint_interval_s, const ExecuteOptions& o);
 
-/// Whether the local workers should wait passively at OpenMP barriers: when `concurrent` runs
-/// of up to `max_threads` threads each would put more threads than `cores` on the machine, the
-/// default (spinning) waits make a thread without a core stall its partner at every barrier of
-/// every step. Measured on 2 cores, two 2-thread runs of N = 20000 at once: 7.3e7 particle-steps/s
+/// Whether the local workers should wait passively at OpenMP barriers (and at the run's team's,
+/// sim/step_team.hpp, which honours OMP_WAIT_POLICY too): when `concurrent` runs of up to
+/// `max_threads` threads each would put more threads than `cores` on the machine, the default
+/// (spinning) waits make a thread without a core stall its partner at every barrier of every
+/// step. Measured on 2 cores, two 2-thread runs of N = 20000 at once: 7.3e7 particle-steps/s
 /// together spinning, 2.5e8 passive (README "Threads and --jobs"). Not when the user chose a
 /// policy (OMP_WAIT_POLICY set), and not for one-thread runs (they open no OpenMP region).
 bool workers_wait_passively(int concurrent, int max_threads, unsigned cores, bool user_chose_policy);

@@ -4,6 +4,7 @@ add_library(jamflow_sim
   restitution_calibration.cpp
   neighbour_list.cpp
   pair_forces.cpp
+  step_team.cpp
   integrator.cpp
   preparation.cpp
   overlap_removal.cpp

@@ -1,11 +1,13 @@
 #include "sim/integrator.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "sim/failure_check.hpp"
 #include "sim/lees_edwards_box.hpp"
 #include "sim/neighbour_list.hpp"
+#include "sim/step_team.hpp"
 
 // AVX clones of the kick loops on x86-64 (no FMA: the same bits as the baseline clone).
 #ifdef JAMFLOW_AVX_CLONES
@@ -145,10 +147,11 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
   if (end == StepEnd::kick_pending) checks = nullptr;  // (documented: checks need the end velocities)
   if (checks) checks->peculiar = {}, checks->non_finite = false;
   if (threads == 1) return serial_step(s, law, dt, virial, track, end, checks);
-  // One parallel region per step. Owner computes: thread t kicks, drifts and sums the forces of
-  // its own particles [N t/T, N (t+1)/T) only (pair_forces_owned), each particle's force in the
-  // serial loop's order, so the trajectory is that of one thread, bit for bit; only the pair
-  // sums (virial) are added thread by thread. No thread writes another's particles' forces, so
+  // One team body per step (step_team.hpp: the run's threads, kept from step to step).
+  // Owner computes: thread t kicks, drifts and sums the forces of its own particles
+  // [N t/T, N (t+1)/T) only (pair_forces_owned), each particle's force in the serial loop's
+  // order, so the trajectory is that of one thread, bit for bit; only the pair sums (virial)
+  // are added thread by thread. No thread writes another's particles' forces, so
   // there are no force buffers to add. The list built by the team is the serial one.
   if (!thread_pairs_current(s, threads)) assign_thread_pairs(s, threads);  // a list built outside a step
   const double h_prev = take_pending(s);
@@ -158,35 +161,30 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
   bool committed = false;
   BoxStep taken{};
   BuildScratch& scratch = kept_build_scratch();  // the caller's, shared by the team when the list is rebuilt
-#pragma omp parallel num_threads(threads)
-  {
-#pragma omp for schedule(static, 1)
-    for (int t = 0; t < threads; ++t)
-      drift[t] = kick_drift(s, h_prev, dt, particles_begin(n, t, threads), particles_begin(n, t + 1, threads));
-    // Barriers cost microseconds on these VMs, so a plain step has one, after the drift (the
-    // pairs read every thread's positions), and the region's end (two on steps that end with
-    // their velocities). Every thread takes the box update
-    // itself; only a rebuild, or the contact stamps' wrap, changes the shared state inside the
-    // region, behind a barrier of its own.
+  auto particles = [&](int t) { return std::pair{particles_begin(n, t, threads), particles_begin(n, t + 1, threads)}; };
+  run_in_team(threads, [&](const TeamMember& team) {
+    team.each(threads, [&](int t) { drift[t] = kick_drift(s, h_prev, dt, particles(t).first, particles(t).second); });
+    // A plain step has one barrier, after the drift (the pairs read every thread's
+    // positions), and the body's end (two on steps that end with their velocities). Every
+    // thread takes the box update itself; only a rebuild, or the contact stamps' wrap, changes
+    // the shared state inside the body, behind a barrier of its own.
+    team.barrier();
     const BoxStep b = box_step(s, dt, *std::max_element(drift.begin(), drift.end()));
     const bool change = b.rebuild || (track && s.list.contact_stamp == 255);
-#pragma omp master
-    taken = b;  // read after the region (its join orders it): every thread's b is the same
+    if (team.first()) taken = b;  // read after the body: every thread's b is the same
     if (change) {  // the same branch on every thread: b and the stamp come from the same data
-#pragma omp barrier
-#pragma omp single
-      {
+      team.barrier();
+      team.single([&] {
         commit(s, b);
         committed = true;
         if (!b.rebuild && track) s.list.begin_tracked_evaluation();
-      }
+      });
       if (b.rebuild) {
-        build_neighbour_list_in_team(s, scratch);
-#pragma omp single
-        {
+        build_neighbour_list_in_team(s, scratch, team, threads);
+        team.single([&] {
           assign_thread_pairs(s, threads);
           if (track) s.list.begin_tracked_evaluation();
-        }
+        });
       }
     }
     // Without a change the state still holds the old box: the pairs see b's, and the next stamp.
@@ -194,31 +192,24 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
         change ? pair_step(s, law.zeta, virial, track)
                : pair_step(s, b.offset, b.wraps, static_cast<std::uint8_t>(s.list.contact_stamp + (track ? 1 : 0)),
                            law.zeta, virial, track);
-    if (end == StepEnd::kick_pending) {
-#pragma omp for schedule(static, 1) nowait
-      for (int t = 0; t < threads; ++t) part[t] = pair_forces_owned(s, ps, t, threads);
-    } else {
-      // (the barrier: other threads' pairs read these velocities for their dashpots)
-#pragma omp for schedule(static, 1)
-      for (int t = 0; t < threads; ++t) part[t] = pair_forces_owned(s, ps, t, threads);
-      if (!checks) {
-#pragma omp for schedule(static, 1) nowait
-        for (int t = 0; t < threads; ++t)
-          end_kick(s, 0.5 * dt, particles_begin(n, t, threads), particles_begin(n, t + 1, threads));
-      } else {
-        // Each thread checks the particles it just kicked; the peculiar sums handed from
-        // thread to thread in order (one accumulator: the bits of one loop, as the sampler's).
-#pragma omp for schedule(static, 1) ordered nowait
-        for (int t = 0; t < threads; ++t) {
-          const int begin = particles_begin(n, t, threads), stop = particles_begin(n, t + 1, threads);
-          end_kick(s, 0.5 * dt, begin, stop);
-          carry[t] = non_finite_carry(s, begin, stop);
-#pragma omp ordered
-          if (checks->kinetics) add_peculiar_sums(s, begin, stop, checks->peculiar);
-        }
-      }
+    team.each(threads, [&](int t) { part[t] = pair_forces_owned(s, ps, t, threads); });
+    if (end == StepEnd::kick_pending) return;
+    team.barrier();  // other threads' pairs read these velocities for their dashpots
+    if (!checks) {
+      team.each(threads, [&](int t) { end_kick(s, 0.5 * dt, particles(t).first, particles(t).second); });
+      return;
     }
-  }
+    // Each thread checks the particles it just kicked; the peculiar sums handed from thread
+    // to thread in order (one accumulator: the bits of one loop, as the sampler's).
+    team.each(threads, [&](int t) {
+      end_kick(s, 0.5 * dt, particles(t).first, particles(t).second);
+      carry[t] = non_finite_carry(s, particles(t).first, particles(t).second);
+    });
+    if (checks->kinetics)
+      team.each_in_order(threads, [&](int t) {
+        add_peculiar_sums(s, particles(t).first, particles(t).second, checks->peculiar);
+      });
+  });
   if (checks)
     for (std::uint64_t bit : carry) checks->non_finite = checks->non_finite || bit != 0;
   if (!committed) {  // the box update every thread took, written back once all have read the old one

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <omp.h>
 
 #include "sim/lees_edwards_box.hpp"
 
@@ -265,41 +264,34 @@ void finish_build(State& s) {
 
 }  // namespace
 
-void build_neighbour_list_in_team(State& s, BuildScratch& b) {
-  // Every phase that touches each particle or pair once is cut into one chunk per thread;
-  // only the old contacts' rows, the counting sort and the placing of the parts are serial.
-#pragma omp single
-  {
+void build_neighbour_list_in_team(State& s, BuildScratch& b, const TeamMember& team, int chunks) {
+  // Every phase that touches each particle or pair once is cut into `chunks` pieces; only the
+  // old contacts' rows, the counting sort and the placing of the parts are serial.
+  team.single([&] {
     prepare_build(s, b);
-    b.parts.resize(static_cast<std::size_t>(omp_get_num_threads()));
-  }
-  const int chunks = static_cast<int>(b.parts.size());
+    b.parts.resize(static_cast<std::size_t>(chunks));
+  });
   auto lo = [&](int c) { return static_cast<int>(static_cast<long long>(s.N) * c / chunks); };
-#pragma omp for schedule(static, 1)
-  for (int c = 0; c < chunks; ++c) box_and_cell(s, b, lo(c), lo(c + 1));
+  team.each(chunks, [&](int c) { box_and_cell(s, b, lo(c), lo(c + 1)); });
+  team.barrier();
   if (b.use_cells) {
-#pragma omp single
-    {
+    team.single([&] {
       sort_by_cell(s, b);
       for (auto& v : b.sorted) v.resize(s.N);
       b.sorted_xy.resize(2 * static_cast<std::size_t>(s.N));
       b.sorted_id.resize(s.N), b.sorted_cell.resize(s.N);
-    }
-#pragma omp for schedule(static, 1)
-    for (int c = 0; c < chunks; ++c) gather_sorted(s, b, lo(c), lo(c + 1));
-#pragma omp single
-    swap_sorted(s, b);
+    });
+    team.each(chunks, [&](int c) { gather_sorted(s, b, lo(c), lo(c + 1)); });
+    team.barrier();
+    team.single([&] { swap_sorted(s, b); });
   }
-#pragma omp single
-  index_old_contacts(s, b);
-#pragma omp for schedule(static, 1)
-  for (int c = 0; c < chunks; ++c) scan_pairs(s, b, lo(c), lo(c + 1), b.parts[c]);
-#pragma omp single
-  place_parts(s, b);
-#pragma omp for schedule(static, 1)
-  for (int c = 0; c < chunks; ++c) copy_part(s, b, b.parts[c]);
-#pragma omp single
-  finish_build(s);
+  team.single([&] { index_old_contacts(s, b); });
+  team.each(chunks, [&](int c) { scan_pairs(s, b, lo(c), lo(c + 1), b.parts[c]); });
+  team.barrier();
+  team.single([&] { place_parts(s, b); });
+  team.each(chunks, [&](int c) { copy_part(s, b, b.parts[c]); });
+  team.barrier();
+  team.single([&] { finish_build(s); });
 }
 
 std::size_t BuildScratch::heap_bytes() const {
@@ -319,7 +311,7 @@ BuildScratch& kept_build_scratch() {
 
 std::size_t kept_build_scratch_bytes() { return kept_build_scratch().heap_bytes(); }
 
-void build_neighbour_list(State& s) { build_neighbour_list_in_team(s, kept_build_scratch()); }
+void build_neighbour_list(State& s) { build_neighbour_list_in_team(s, kept_build_scratch(), TeamMember{}, 1); }
 
 std::vector<std::pair<int, int>> brute_force_pairs(const State& s, double extra) {
   std::vector<std::pair<int, int>> out;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sim/state.hpp"
+#include "sim/step_team.hpp"
 
 namespace jamflow::sim {
 
@@ -56,11 +57,11 @@ BuildScratch& kept_build_scratch();
 /// Heap bytes of that scratch (part of a run's memory; bench_engine counts it).
 std::size_t kept_build_scratch_bytes();
 
-/// The same build by the threads of the enclosing OpenMP team (every thread calls it, with
-/// one shared scratch): the sort runs on one thread, the pair scan is cut into one chunk per
-/// thread, joined in chunk order, so the list is the same for any team size. Outside a
-/// parallel region it is the serial build.
-void build_neighbour_list_in_team(State& s, BuildScratch& scratch);
+/// The same build by the members of a team (every member calls it, with one shared
+/// scratch): the sort runs on one thread, the pair scan is cut into `chunks` pieces (one per
+/// member of a full team), joined in chunk order, so the list is the same for any count.
+/// With a solo member it is the serial build.
+void build_neighbour_list_in_team(State& s, BuildScratch& scratch, const TeamMember& team, int chunks);
 
 /// Fills list.range2 (σ_ij²) from the diameters (after a build or a checkpoint restore).
 void set_pair_ranges(State& s);

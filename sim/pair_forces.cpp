@@ -11,6 +11,7 @@
 
 #define JAMFLOW_PAIR_LOOP_NS pair_loop_base
 #include "sim/pair_loop.hpp"
+#include "sim/step_team.hpp"
 #undef JAMFLOW_PAIR_LOOP_NS
 
 namespace jamflow::sim {
@@ -98,16 +99,14 @@ PairSums compute_pair_forces(State& s, const SpringDashpot& law, bool virial, bo
   // Each thread zeroes and fills only its own particles' forces: no buffers, no reduction, and
   // the forces are the serial loop's bits.
   std::vector<PairSums> part(threads);
-#pragma omp parallel num_threads(threads)
-  {
-#pragma omp for schedule(static, 1)
-    for (int t = 0; t < threads; ++t) {
+  run_in_team(threads, [&](const TeamMember& team) {
+    team.each(threads, [&](int t) {
       const int lo = particles_begin(s.N, t, threads), hi = particles_begin(s.N, t + 1, threads);
       std::fill(s.fx.begin() + lo, s.fx.begin() + hi, 0.0);
       std::fill(s.fy.begin() + lo, s.fy.begin() + hi, 0.0);
       part[t] = pair_forces_owned(s, ps, t, threads);
-    }
-  }
+    });
+  });
   return summed_in_thread_order(part);
 }
 

@@ -12,6 +12,7 @@
 #include "sim/preparation.hpp"
 #include "sim/result_file.hpp"
 #include "sim/run_internal.hpp"
+#include "sim/step_team.hpp"
 
 namespace jamflow::sim {
 namespace {
@@ -34,11 +35,22 @@ double run_cpu_seconds(int threads) {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+RunOutcome run_in_this_team(const Parameters& p, const RunOptions& o, WorkCounters* work_out, long long stop_at_step);
+
 }  // namespace
 
 RunOutcome run(const Parameters& p, const RunOptions& options) { return run_counted(p, options, nullptr); }
 
 RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* work_out, long long stop_at_step) {
+  // The run's threads stay one team from preparation to summary (step_team.hpp).
+  RunOutcome outcome;
+  with_team(p.threads, [&] { outcome = run_in_this_team(p, o, work_out, stop_at_step); });
+  return outcome;
+}
+
+namespace {
+
+RunOutcome run_in_this_team(const Parameters& p, const RunOptions& o, WorkCounters* work_out, long long stop_at_step) {
   const auto t_start = Clock::now();
   const double cpu_start = run_cpu_seconds(p.threads);
   const Derived d = derive(p);
@@ -218,4 +230,5 @@ RunOutcome run_counted(const Parameters& p, const RunOptions& o, WorkCounters* w
   return {RunStatus::done, summary};
 }
 
+}  // namespace
 }  // namespace jamflow::sim

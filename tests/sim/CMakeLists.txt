@@ -26,3 +26,5 @@ jamflow_test(test_sim_error_flags SOURCES test_error_flags.cpp LIBS jamflow_sim 
 jamflow_test(test_sim_adaptive_stop SOURCES test_adaptive_stop.cpp LIBS jamflow_sim GSL::gsl LABELS sim)
 # The per-particle arrays start on different cache sets, through list builds and copies.
 jamflow_test(test_sim_particle_array SOURCES test_particle_array.cpp LIBS jamflow_sim GSL::gsl LABELS sim)
+# The run's thread team: barrier ordering, the ordered loop, sleeping waits, exceptions, solo teams.
+jamflow_test(test_sim_step_team SOURCES test_step_team.cpp LIBS jamflow_sim OpenMP::OpenMP_CXX LABELS sim)

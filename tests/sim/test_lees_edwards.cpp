@@ -147,9 +147,8 @@ TEST(NeighbourList, AScratchKeptFromBuildToBuildGivesAFreshScratchsList) {
     for (const int team : {1, 2}) {
       State fresh = *next, reused = *next;
       BuildScratch own;
-      build_neighbour_list_in_team(fresh, own);
-#pragma omp parallel num_threads(team)
-      build_neighbour_list_in_team(reused, kept);
+      build_neighbour_list_in_team(fresh, own, TeamMember{}, 1);
+      run_in_team(team, [&](const TeamMember& member) { build_neighbour_list_in_team(reused, kept, member, team); });
       EXPECT_EQ(fresh.list.i, reused.list.i) << next->N << ' ' << team;
       EXPECT_EQ(fresh.list.j, reused.list.j);
       EXPECT_EQ(fresh.list.image, reused.list.image);
