@@ -114,6 +114,22 @@ double take_pending(State& s) {
   return s.pending_half_dt;
 }
 
+/// What thread t hands the others in a threaded step, in a 128-byte block of its own: two
+/// threads writing one line (or the line of a vector allocated per step, beside malloc's
+/// bookkeeping) pass it between the cores, ~0.2 µs a time when they sit on different L3s.
+struct alignas(128) ThreadSlot {
+  double drift2 = 0;
+  PairSums part;
+  std::uint64_t carry = 0;
+};
+
+/// The calling thread's slots, kept from step to step.
+std::vector<ThreadSlot>& kept_slots(int threads) {
+  static thread_local std::vector<ThreadSlot> slots;
+  if (slots.size() != static_cast<std::size_t>(threads)) slots.assign(threads, ThreadSlot{});
+  return slots;
+}
+
 void leave_pending(State& s, double dt) {
   s.kick_pending = true;
   s.pending_half_dt = 0.5 * dt;
@@ -155,21 +171,21 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
   // there are no force buffers to add. The list built by the team is the serial one.
   if (!thread_pairs_current(s, threads)) assign_thread_pairs(s, threads);  // a list built outside a step
   const double h_prev = take_pending(s);
-  std::vector<double> drift(threads, 0.0);
-  std::vector<PairSums> part(threads);
-  std::vector<std::uint64_t> carry(checks ? threads : 0, 0);  // (no allocation on plain steps)
+  std::vector<ThreadSlot>& slot = kept_slots(threads);
   bool committed = false;
   BoxStep taken{};
   BuildScratch& scratch = kept_build_scratch();  // the caller's, shared by the team when the list is rebuilt
   auto particles = [&](int t) { return std::pair{particles_begin(n, t, threads), particles_begin(n, t + 1, threads)}; };
   run_in_team(threads, [&](const TeamMember& team) {
-    team.each(threads, [&](int t) { drift[t] = kick_drift(s, h_prev, dt, particles(t).first, particles(t).second); });
+    team.each(threads, [&](int t) { slot[t].drift2 = kick_drift(s, h_prev, dt, particles(t).first, particles(t).second); });
     // A plain step has one barrier, after the drift (the pairs read every thread's
     // positions), and the body's end (two on steps that end with their velocities). Every
     // thread takes the box update itself; only a rebuild, or the contact stamps' wrap, changes
     // the shared state inside the body, behind a barrier of its own.
     team.barrier();
-    const BoxStep b = box_step(s, dt, *std::max_element(drift.begin(), drift.end()));
+    double drift2 = 0;
+    for (const ThreadSlot& t : slot) drift2 = std::max(drift2, t.drift2);
+    const BoxStep b = box_step(s, dt, drift2);
     const bool change = b.rebuild || (track && s.list.contact_stamp == 255);
     if (team.first()) taken = b;  // read after the body: every thread's b is the same
     if (change) {  // the same branch on every thread: b and the stamp come from the same data
@@ -192,7 +208,7 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
         change ? pair_step(s, law.zeta, virial, track)
                : pair_step(s, b.offset, b.wraps, static_cast<std::uint8_t>(s.list.contact_stamp + (track ? 1 : 0)),
                            law.zeta, virial, track);
-    team.each(threads, [&](int t) { part[t] = pair_forces_owned(s, ps, t, threads); });
+    team.each(threads, [&](int t) { slot[t].part = pair_forces_owned(s, ps, t, threads); });
     if (end == StepEnd::kick_pending) return;
     team.barrier();  // other threads' pairs read these velocities for their dashpots
     if (!checks) {
@@ -203,7 +219,7 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
     // to thread in order (one accumulator: the bits of one loop, as the sampler's).
     team.each(threads, [&](int t) {
       end_kick(s, 0.5 * dt, particles(t).first, particles(t).second);
-      carry[t] = non_finite_carry(s, particles(t).first, particles(t).second);
+      slot[t].carry = non_finite_carry(s, particles(t).first, particles(t).second);
     });
     if (checks->kinetics)
       team.each_in_order(threads, [&](int t) {
@@ -211,13 +227,15 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
       });
   });
   if (checks)
-    for (std::uint64_t bit : carry) checks->non_finite = checks->non_finite || bit != 0;
+    for (const ThreadSlot& t : slot) checks->non_finite = checks->non_finite || t.carry != 0;
   if (!committed) {  // the box update every thread took, written back once all have read the old one
     commit(s, taken);
     if (track) s.list.begin_tracked_evaluation();  // the stamp was below 255: just the next one
   }
   if (end == StepEnd::kick_pending) leave_pending(s, dt);
-  return summed_in_thread_order(part);
+  PairSums sums = slot.front().part;  // added in thread order: bit-identical for a given count
+  for (std::size_t t = 1; t < slot.size(); ++t) sums.add(slot[t].part);
+  return sums;
 }
 
 void complete_kick(State& s) {

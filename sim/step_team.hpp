@@ -90,12 +90,13 @@ class StepTeam {
 
   // Each group in a 128-byte block of its own: the members write them from different cores,
   // and the L2 prefetcher fetches lines in aligned pairs, so 64 bytes apart still share.
-  alignas(128) int size_;
+  alignas(128) int size_;  // (read only once the team runs)
   std::chrono::nanoseconds spin_;
+  alignas(128) std::atomic<std::uint32_t> generation_{0};  ///< bumped per dispatched body
+  // Beside the counter the workers spin on: one transfer brings them the body with it.
   Call call_ = nullptr;
   void* body_ = nullptr;
   bool dismissed_ = false;
-  alignas(128) std::atomic<std::uint32_t> generation_{0};  ///< bumped per dispatched body
   alignas(128) std::atomic<std::uint32_t> arrived_{0};
   alignas(128) std::atomic<std::uint32_t> phase_{0};  ///< bumped per completed barrier
   alignas(128) std::atomic<std::uint32_t> turn_{0};
