@@ -4,6 +4,7 @@
 // equal to round-off. A run is bit-identical for a fixed thread count.
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include "random_state.hpp"
 #include "same_bits.hpp"
@@ -103,6 +104,18 @@ TEST(Threads, TrajectoryIsTheSerialOneAtAnyThreadCount) {
 TEST(Threads, FixedThreadCountIsBitIdentical) {
   const RunOutcome a = run(threaded(2)), b = run(threaded(2));
   EXPECT_EQ(physics(a.summary).dump(), physics(b.summary).dump());
+}
+
+// A run whose team OpenMP cannot staff (inside another active region, one active level
+// allowed: StepTeam.WithoutTheThreadsOneThreadDoesEveryChunkInOrder) does every chunk on one
+// thread in chunk order: the same chunks, so the full team's bits, the virial's included.
+TEST(Threads, ARunWithoutItsThreadsHasTheTeamsBits) {
+  const RunOutcome full = run(threaded(2));
+  omp_set_max_active_levels(1);
+  RunOutcome solo[2];
+#pragma omp parallel num_threads(2)
+  solo[omp_get_thread_num()] = run(threaded(2));
+  for (const RunOutcome& s : solo) EXPECT_EQ(physics(full.summary).dump(), physics(s.summary).dump());
 }
 
 TEST(Threads, ObservablesIndependentOfThreadCount) {
