@@ -177,7 +177,10 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
   BuildScratch& scratch = kept_build_scratch();  // the caller's, shared by the team when the list is rebuilt
   auto particles = [&](int t) { return std::pair{particles_begin(n, t, threads), particles_begin(n, t + 1, threads)}; };
   run_in_team(threads, [&](const TeamMember& team) {
-    team.each(threads, [&](int t) { slot[t].drift2 = kick_drift(s, h_prev, dt, particles(t).first, particles(t).second); });
+    team.each(threads, [&](int t) {
+      const auto [lo, hi] = particles(t);
+      slot[t].drift2 = kick_drift(s, h_prev, dt, lo, hi);
+    });
     // A plain step has one barrier, after the drift (the pairs read every thread's
     // positions), and the body's end (two on steps that end with their velocities). Every
     // thread takes the box update itself; only a rebuild, or the contact stamps' wrap, changes
@@ -212,18 +215,23 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
     if (end == StepEnd::kick_pending) return;
     team.barrier();  // other threads' pairs read these velocities for their dashpots
     if (!checks) {
-      team.each(threads, [&](int t) { end_kick(s, 0.5 * dt, particles(t).first, particles(t).second); });
+      team.each(threads, [&](int t) {
+        const auto [lo, hi] = particles(t);
+        end_kick(s, 0.5 * dt, lo, hi);
+      });
       return;
     }
     // Each thread checks the particles it just kicked; the peculiar sums handed from thread
     // to thread in order (one accumulator: the bits of one loop, as the sampler's).
     team.each(threads, [&](int t) {
-      end_kick(s, 0.5 * dt, particles(t).first, particles(t).second);
-      slot[t].carry = non_finite_carry(s, particles(t).first, particles(t).second);
+      const auto [lo, hi] = particles(t);
+      end_kick(s, 0.5 * dt, lo, hi);
+      slot[t].carry = non_finite_carry(s, lo, hi);
     });
     if (checks->kinetics)
       team.each_in_order(threads, [&](int t) {
-        add_peculiar_sums(s, particles(t).first, particles(t).second, checks->peculiar);
+        const auto [lo, hi] = particles(t);
+        add_peculiar_sums(s, lo, hi, checks->peculiar);
       });
   });
   if (checks)

@@ -132,28 +132,26 @@ void with_team_impl(int threads, void (*work)(void*), void* context) {
   const auto owned = std::make_unique<StepTeam>(threads);
   StepTeam& team = *owned;
   std::exception_ptr error;
+  auto work_caught = [&] {  // (nothing may leave an OpenMP region by an exception)
+    try {
+      work(context);
+    } catch (...) {
+      error = std::current_exception();
+    }
+  };
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
-    if (omp_get_num_threads() == threads) {  // the same on every thread of the region
-      if (t == 0) {
-        led_team = &team;
-        try {
-          work(context);
-        } catch (...) {
-          error = std::current_exception();
-        }
-        led_team = nullptr;
-        team.dismiss();
-      } else {
-        team.serve(t);
-      }
+    const bool staffed = omp_get_num_threads() == threads;  // the same on every thread of the region
+    if (t == 0 && staffed) {
+      led_team = &team;
+      work_caught();
+      led_team = nullptr;
+      team.dismiss();
     } else if (t == 0) {  // fewer threads than asked: the steps run solo (the same chunks)
-      try {
-        work(context);
-      } catch (...) {
-        error = std::current_exception();
-      }
+      work_caught();
+    } else if (staffed) {
+      team.serve(t);
     }
   }
   if (error) std::rethrow_exception(error);

@@ -100,8 +100,7 @@ class StepTeam {
   alignas(128) std::atomic<std::uint32_t> arrived_{0};
   alignas(128) std::atomic<std::uint32_t> phase_{0};  ///< bumped per completed barrier
   alignas(128) std::atomic<std::uint32_t> turn_{0};
-  alignas(128) std::atomic<std::uint32_t> sleepers_{0};
-  char tail_[124];  ///< (the last block to itself as well)
+  alignas(128) std::atomic<std::uint32_t> sleepers_{0};  // (the class's 128-byte alignment pads its block)
 };
 
 template <class F>
@@ -132,18 +131,18 @@ void with_team(int threads, Work&& work) {
 /// the tests do), else a solo member doing every chunk.
 template <class Body>
 void run_in_team(int threads, Body&& body) {
-  if (StepTeam* team = current_team(); team && team->size() == threads) {
-    team->run(body);
-    return;
-  }
-  with_team(threads, [&] {
+  auto on_current = [&] {
     if (StepTeam* team = current_team(); team && team->size() == threads) {
       team->run(body);
     } else {
       TeamMember solo;
       body(solo);
     }
-  });
+  };
+  if (StepTeam* team = current_team(); team && team->size() == threads)
+    on_current();
+  else
+    with_team(threads, on_current);
 }
 
 }  // namespace jamflow::sim
