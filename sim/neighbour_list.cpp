@@ -40,21 +40,44 @@ void set_pair_ranges(State& s) {
 
 namespace {
 
-/// Phase 1 (one thread): the contact range, the contacts before the rebuild (by their
-/// particles' current numbers), the cell grid.
-void prepare_build(State& s, BuildScratch& b) {
+/// Phase 1 (one thread): the contact range, the cell grid.
+void prepare_build(State& s, BuildScratch& b, int chunks) {
   NeighbourList& list = s.list;
   double dmax = 0;
   for (double d : s.diameter) dmax = std::max(dmax, d);
   list.sigma_max = dmax;
   b.range = dmax + list.skin;
-  b.touching_i.clear(), b.touching_j.clear();
-  for (std::size_t k = 0; k < list.i.size(); ++k)
-    if (list.touching(k)) b.touching_i.push_back(list.i[k]), b.touching_j.push_back(list.j[k]);
   b.nx = static_cast<int>(std::floor(s.L / b.range));
   b.use_cells = b.nx >= 3;
   b.w = s.L / b.nx;
   b.cell.resize(s.N);
+  b.parts.resize(static_cast<std::size_t>(chunks));
+}
+
+/// Phase 1b (chunk c of particles [p0, p1), any thread): the old list's touching pairs whose i
+/// is in [p0, p1), by their particles' current numbers. Each of the list's two segments
+/// (interior, image) is sorted by i as builds leave it, so a chunk's pairs are a run of each,
+/// and their contact flags were stamped by the thread that owns i: read by that thread only,
+/// where one thread reading every flag held a thread's lines shared (its next build, copying its
+/// pairs, then paid for each of them: at N = 20000, 350 against 130 kcycles). Split points are
+/// made non-decreasing, so a list in any other order is still read once, whole.
+void collect_old_contacts(const State& s, BuildScratch& b, int c, int chunks) {
+  const NeighbourList& list = s.list;
+  BuildScratch::Part& part = b.parts[c];
+  part.touching_i.clear(), part.touching_j.clear();
+  // Where chunk u's run of a segment [begin, end) starts: the first pair with i >= its first
+  // particle, and no earlier than where chunk u − 1's starts.
+  const auto split = [&](std::size_t begin, std::size_t end, int u) {
+    std::size_t at = begin;
+    for (int v = 1; v <= u; ++v) {
+      const auto p0 = static_cast<std::int32_t>(static_cast<long long>(s.N) * v / chunks);
+      at = static_cast<std::size_t>(std::lower_bound(list.i.begin() + at, list.i.begin() + end, p0) - list.i.begin());
+    }
+    return u == chunks ? end : at;
+  };
+  for (const auto& [begin, end] : {std::pair{std::size_t{0}, list.interior}, std::pair{list.interior, list.i.size()}})
+    for (std::size_t k = split(begin, end, c), k1 = split(begin, end, c + 1); k < k1; ++k)
+      if (list.touching(k)) part.touching_i.push_back(list.i[k]), part.touching_j.push_back(list.j[k]);
 }
 
 /// Phase 2 (particles [k0, k1), any thread): back into the box (the image codes of the new
@@ -95,16 +118,21 @@ void index_old_contacts(const State& s, BuildScratch& b) {
   for (int k = 0; k < static_cast<int>(new_of_old.size()); ++k) new_of_old[b.order[k]] = k;
   auto renumbered = [&](std::int32_t p) { return b.use_cells ? new_of_old[p] : p; };
   b.contact_start.assign(s.N + 1, 0);
-  for (std::size_t t = 0; t < b.touching_i.size(); ++t) {
-    std::int32_t p = renumbered(b.touching_i[t]), q = renumbered(b.touching_j[t]);
-    if (p > q) std::swap(p, q);
-    b.touching_i[t] = p, b.touching_j[t] = q;
-    ++b.contact_start[p + 1];
+  std::size_t contacts = 0;
+  for (BuildScratch::Part& part : b.parts) {
+    for (std::size_t t = 0; t < part.touching_i.size(); ++t) {
+      std::int32_t p = renumbered(part.touching_i[t]), q = renumbered(part.touching_j[t]);
+      if (p > q) std::swap(p, q);
+      part.touching_i[t] = p, part.touching_j[t] = q;
+      ++b.contact_start[p + 1];
+    }
+    contacts += part.touching_i.size();
   }
   for (int p = 0; p < s.N; ++p) b.contact_start[p + 1] += b.contact_start[p];
-  b.contact_partner.resize(b.touching_i.size());
+  b.contact_partner.resize(contacts);
   std::vector<std::int32_t> next(b.contact_start.begin(), b.contact_start.end() - 1);
-  for (std::size_t t = 0; t < b.touching_i.size(); ++t) b.contact_partner[next[b.touching_i[t]]++] = b.touching_j[t];
+  for (const BuildScratch::Part& part : b.parts)
+    for (std::size_t t = 0; t < part.touching_i.size(); ++t) b.contact_partner[next[part.touching_i[t]]++] = part.touching_j[t];
 }
 
 bool was_touching(const BuildScratch& b, std::int32_t p, std::int32_t q) {
@@ -267,12 +295,12 @@ void finish_build(State& s) {
 void build_neighbour_list_in_team(State& s, BuildScratch& b, const TeamMember& team, int chunks) {
   // Every phase that touches each particle or pair once is cut into `chunks` pieces; only the
   // old contacts' rows, the counting sort and the placing of the parts are serial.
-  team.single([&] {
-    prepare_build(s, b);
-    b.parts.resize(static_cast<std::size_t>(chunks));
-  });
+  team.single([&] { prepare_build(s, b, chunks); });
   auto lo = [&](int c) { return static_cast<int>(static_cast<long long>(s.N) * c / chunks); };
-  team.each(chunks, [&](int c) { box_and_cell(s, b, lo(c), lo(c + 1)); });
+  team.each(chunks, [&](int c) {
+    collect_old_contacts(s, b, c, chunks);
+    box_and_cell(s, b, lo(c), lo(c + 1));
+  });
   team.barrier();
   if (b.use_cells) {
     team.single([&] {
@@ -297,10 +325,11 @@ void build_neighbour_list_in_team(State& s, BuildScratch& b, const TeamMember& t
 std::size_t BuildScratch::heap_bytes() const {
   auto bytes = [](const auto& v) { return jamflow::sim::heap_bytes(v); };
   std::size_t n = bytes(cell) + bytes(cell_start) + bytes(sorted_cell) + bytes(order) + bytes(sorted_id) +
-                  bytes(sorted_xy) + bytes(touching_i) + bytes(touching_j) + bytes(contact_start) +
+                  bytes(sorted_xy) + bytes(contact_start) +
                   bytes(contact_partner) + bytes(parts);
   for (const auto& v : sorted) n += bytes(v);
-  for (const Part& p : parts) n += bytes(p.i) + bytes(p.j) + bytes(p.bi) + bytes(p.bj) + bytes(p.bcode);
+  for (const Part& p : parts)
+    n += bytes(p.i) + bytes(p.j) + bytes(p.bi) + bytes(p.bj) + bytes(p.bcode) + bytes(p.touching_i) + bytes(p.touching_j);
   return n;
 }
 

@@ -26,6 +26,9 @@ struct BuildScratch {
     std::vector<std::int32_t> i, j, bi, bj;
     std::vector<std::uint8_t> bcode;
     std::size_t at = 0, bat = 0;  ///< where its interior and image pairs go in the list
+    /// The old list's touching pairs whose i is one of the chunk's particles (old numbers,
+    /// then renumbered in place by index_old_contacts).
+    std::vector<std::int32_t> touching_i, touching_j;
   };
   double range = 0, w = 0;
   int nx = 0;
@@ -37,10 +40,10 @@ struct BuildScratch {
                              particle_array(ArrayColour::fx), particle_array(ArrayColour::fy),
                              particle_array(ArrayColour::diameter)};
   ParticleArray sorted_xy = particle_array(ArrayColour::xy);  ///< the positions (State::xy) in the new order
-  /// The pairs touching before the build (old particle numbers), and the same in the new order
-  /// as rows: the partners q > p of new particle p are contact_partner[contact_start[p] …
+  /// The pairs touching before the build (Part::touching_i, _j) in the new order as rows: the
+  /// partners q > p of new particle p are contact_partner[contact_start[p] …
   /// contact_start[p + 1]) (a lookup per new pair, not a search).
-  std::vector<std::int32_t> touching_i, touching_j, contact_start, contact_partner;
+  std::vector<std::int32_t> contact_start, contact_partner;
   std::vector<Part> parts;
 
   /// Heap bytes its vectors hold (capacity).
@@ -58,8 +61,9 @@ BuildScratch& kept_build_scratch();
 std::size_t kept_build_scratch_bytes();
 
 /// The same build by the members of a team (every member calls it, with one shared
-/// scratch): the sort runs on one thread, the pair scan is cut into `chunks` pieces (one per
-/// member of a full team), joined in chunk order, so the list is the same for any count.
+/// scratch): the sort runs on one thread, the old contacts' collection and the pair scan are
+/// cut into `chunks` pieces (one per member of a full team), joined in chunk order, so the list
+/// is the same for any count.
 /// With a solo member it is the serial build.
 void build_neighbour_list_in_team(State& s, BuildScratch& scratch, const TeamMember& team, int chunks);
 
