@@ -1,7 +1,7 @@
 # Benchmarks. bench_engine: particle-steps per second of the engine (the README's table; a
 # plain program: it prints the table itself).
 add_executable(bench_engine bench_engine.cpp)
-target_link_libraries(bench_engine PRIVATE jamflow_sim jamflow_options)
+target_link_libraries(bench_engine PRIVATE jamflow_sim jamflow_options Threads::Threads)
 
 # Run time against error (issue 7, bench/study): finite-Δt restitution and the study driver.
 add_executable(restitution_vs_dt study/restitution_vs_dt.cpp)

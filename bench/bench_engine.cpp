@@ -15,9 +15,12 @@
 // per wall second (what a user waits); on a shared machine only the first is reproducible
 // under load, and the 2-thread speed-up is meaningful only when two cores are free.
 
+#include <pthread.h>
+#include <sched.h>
 #include <time.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,6 +29,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "sim/engine.hpp"
@@ -74,6 +78,50 @@ std::string loadavg() {
   std::string a;
   f >> a;
   return a;
+}
+
+/// The host's state for two threads, measured beside the rates: the round trip of one cache
+/// line bounced between the first two CPUs this process may use (two threads pinned there,
+/// 2·10⁵ bounces). On this VM it is ~350 ns in the spells where two threads reach ~1.7× one,
+/// and every barrier and every line of the other thread's boundary rows pays a share of it
+/// (README "Two threads, phase by phase"). "n/a" with fewer than two CPUs.
+std::string core_round_trip() {
+  cpu_set_t allowed;
+  if (sched_getaffinity(0, sizeof allowed, &allowed) != 0 || CPU_COUNT(&allowed) < 2) return "n/a";
+  int cpu[2], found = 0;
+  for (int c = 0; c < CPU_SETSIZE && found < 2; ++c)
+    if (CPU_ISSET(c, &allowed)) cpu[found++] = c;
+  auto pin = [](int c) {
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(c, &one);
+    pthread_setaffinity_np(pthread_self(), sizeof one, &one);
+  };
+  constexpr int bounces = 200000;
+  alignas(128) std::atomic<int> line{0};
+  double seconds = 0;
+  std::thread main_side([&] {
+    pin(cpu[0]);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < bounces; ++k) {
+      line.store(2 * k + 1, std::memory_order_release);
+      while (line.load(std::memory_order_acquire) != 2 * k + 2) {
+      }
+    }
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  });
+  std::thread other_side([&] {
+    pin(cpu[1]);
+    for (int k = 0; k < bounces; ++k) {
+      while (line.load(std::memory_order_acquire) != 2 * k + 1) {
+      }
+      line.store(2 * k + 2, std::memory_order_release);
+    }
+  });
+  main_side.join(), other_side.join();
+  char out[64];
+  std::snprintf(out, sizeof out, "%.0f ns (CPUs %d and %d)", seconds / bounces * 1e9, cpu[0], cpu[1]);
+  return out;
 }
 
 
@@ -195,7 +243,10 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::printf("load average at start: %s\n\n", loadavg().c_str());
+  const bool threaded = std::any_of(threads.begin(), threads.end(), [](int t) { return t > 1; });
+  std::printf("load average at start: %s\n", loadavg().c_str());
+  if (threaded) std::printf("cache-line round trip between two cores at start: %s\n", core_round_trip().c_str());
+  std::printf("\n");
   std::printf("| case | threads | particle-steps/s (CPU) | particle-steps/s (wall) | speed-up (wall) | "
               "pairs/particle | steps/build | Z | bytes/particle |\n|---|---|---|---|---|---|---|---|---|\n");
   for (const Case& c : cases) {
@@ -235,4 +286,5 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("\nload average at end: %s\n", loadavg().c_str());
+  if (threaded) std::printf("cache-line round trip between two cores at end: %s\n", core_round_trip().c_str());
 }
