@@ -82,9 +82,11 @@ std::string loadavg() {
 
 /// The host's state for two threads, measured beside the rates: the round trip of one cache
 /// line bounced between the first two CPUs this process may use (two threads pinned there,
-/// 2·10⁵ bounces). On this VM it is ~350 ns in the spells where two threads reach ~1.7× one,
-/// and every barrier and every line of the other thread's boundary rows pays a share of it
-/// (README "Two threads, phase by phase"). "n/a" with fewer than two CPUs.
+/// up to 2·10⁵ bounces or 0.5 s, whichever comes first: a CPU quota below two cores must not
+/// turn two spinning threads into a hang). On this VM it is ~350 ns in the spells where two
+/// threads reach ~1.7× one and ~110 ns where they reach ~1.95×: every barrier and every line of
+/// the other thread's boundary rows pays a share of it (README "Two threads, phase by phase").
+/// "n/a" with fewer than two CPUs.
 std::string core_round_trip() {
   cpu_set_t allowed;
   if (sched_getaffinity(0, sizeof allowed, &allowed) != 0 || CPU_COUNT(&allowed) < 2) return "n/a";
@@ -97,30 +99,37 @@ std::string core_round_trip() {
     CPU_SET(c, &one);
     pthread_setaffinity_np(pthread_self(), sizeof one, &one);
   };
-  constexpr int bounces = 200000;
+  constexpr int most_bounces = 200000, stop = -1;
   alignas(128) std::atomic<int> line{0};
+  int bounces = 0;
   double seconds = 0;
   std::thread main_side([&] {
     pin(cpu[0]);
     const auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < bounces; ++k) {
-      line.store(2 * k + 1, std::memory_order_release);
-      while (line.load(std::memory_order_acquire) != 2 * k + 2) {
+    const auto deadline = t0 + std::chrono::milliseconds(500);
+    for (; bounces < most_bounces; ++bounces) {
+      if (bounces % 64 == 0 && std::chrono::steady_clock::now() > deadline) break;
+      line.store(2 * bounces + 1, std::memory_order_release);
+      while (line.load(std::memory_order_acquire) != 2 * bounces + 2) {
       }
     }
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    line.store(stop, std::memory_order_release);
   });
   std::thread other_side([&] {
     pin(cpu[1]);
-    for (int k = 0; k < bounces; ++k) {
-      while (line.load(std::memory_order_acquire) != 2 * k + 1) {
+    for (int k = 0;; ++k) {
+      int seen;
+      while ((seen = line.load(std::memory_order_acquire)) != 2 * k + 1 && seen != stop) {
       }
+      if (seen == stop) return;
       line.store(2 * k + 2, std::memory_order_release);
     }
   });
   main_side.join(), other_side.join();
-  char out[64];
-  std::snprintf(out, sizeof out, "%.0f ns (CPUs %d and %d)", seconds / bounces * 1e9, cpu[0], cpu[1]);
+  if (bounces == 0) return "n/a";
+  char out[80];
+  std::snprintf(out, sizeof out, "%.0f ns (CPUs %d and %d, %d bounces)", seconds / bounces * 1e9, cpu[0], cpu[1], bounces);
   return out;
 }
 
