@@ -217,10 +217,16 @@ void scan_pairs(const State& s, const BuildScratch& b, int a0, int a1, BuildScra
   // Each cell of a's 3 × 3 stencil is visited once (nx, ny >= 3) and a pair within range of
   // a cell-list neighbour is seen only through the image the visit implies (range <= L/3),
   // so that image is the nearest one: no rounding per candidate.
+  // No integer division in this loop (it ran ten per particle, ~40 % of the scan): particles
+  // come in cell order, so the row only ever steps up, and a column leaves [0, nx) by less than
+  // two widths of the grid (|x − shift δ| < 2L, range < L/3).
   const int nx = b.nx, ny = b.nx;
+  int cy = a0 < a1 ? b.cell[a0] / nx : 0;
   for (int p = a0; p < a1; ++p) {
-    const int cy = b.cell[p] / nx;
-    for (int drow = -1; drow <= 1; ++drow) {
+    while (b.cell[p] >= (cy + 1) * nx) ++cy;
+    // The row below, when it is not the top row seen through the boundary, holds only
+    // particles before p (q < p): nothing to scan there.
+    for (int drow = cy > 0 ? 0 : -1; drow <= 1; ++drow) {
       int row = cy + drow;
       double shift = 0;  // which image of the row: its x positions appear displaced by shift δ
       if (row < 0) row += ny, shift = -1;
@@ -232,8 +238,10 @@ void scan_pairs(const State& s, const BuildScratch& b, int a0, int a1, BuildScra
       const double xc = s.x(p) - shift * s.offset;
       const int c0 = static_cast<int>(std::floor((xc - b.range) / b.w));
       const int c1 = static_cast<int>(std::floor((xc + b.range) / b.w));
-      int col = ((c0 % nx) + nx) % nx;
-      double sx = static_cast<double>((c0 - col) / nx);
+      int col = c0, wraps = 0;  // c0 = col + wraps nx, col in [0, nx)
+      while (col < 0) col += nx, --wraps;
+      while (col >= nx) col -= nx, ++wraps;
+      double sx = wraps;
       for (int c = c0; c <= c1;) {
         const int cells = std::min(c1 - c + 1, nx - col);
         const int first = row * nx + col;
