@@ -3,7 +3,7 @@
 # kind of shared VM the host's state moves within minutes (one-thread rates by up to 30 %, the
 # two-thread speed-up between ~1.7x and ~2.0x with the cores' cache-line round trip), so a
 # change is judged only against its predecessor measured beside it, never against an old table.
-# Each line: the time, the binary's label, the round trip of a line between two cores at the
+# Each line: the time, the round, A or B (named at the top), the round trip of a line between two cores at the
 # start of its run, and per case and thread count the wall rate (and the speed-up over the same
 # run's one thread).
 #
@@ -21,7 +21,6 @@ THREADS=${THREADS:-1,2}
 PARTICLE_STEPS=${PARTICLE_STEPS:-2e8}
 case_args=()
 for c in $CASES; do case_args+=(--case "$c"); done
-label() { echo "$1" | awk -F/ '{print (NF >= 4 ? $(NF-3) "/" : "") $(NF-2)}'; }
 
 echo "date: $(date -u '+%Y-%m-%d %H:%M UTC'), load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "A = $1"
@@ -36,6 +35,6 @@ for round in $(seq 1 "$ROUNDS"); do
     rates=$(grep '^| [bm]' <<<"$out" | awk -F'|' '{
       split($2, w, ","); gsub(/^ +| +$/, "", w[1]); gsub(/ /, "", $3); gsub(/ /, "", $5); gsub(/ /, "", $6);
       printf "%s, %s thr: %s%s | ", w[1], $3, $5, ($6 != "" ? " (" $6 "x)" : "") }')
-    printf '%s round %d %s (%s) %s | %s\n' "$(date -u +%H:%M:%S)" "$round" "$side" "$(label "$bin")" "${trip:-n/a}" "$rates"
+    printf '%s round %d %s %s | %s\n' "$(date -u +%H:%M:%S)" "$round" "$side" "${trip:-n/a}" "$rates"
   done
 done
