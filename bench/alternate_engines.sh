@@ -33,8 +33,8 @@ for round in $(seq 1 "$ROUNDS"); do
     trip=$(sed -n 's/^cache-line round trip between two cores at start: \([0-9]* ns\).*/\1/p' <<<"$out")
     # Rows of bench_engine: | label | threads | CPU rate | wall rate | speed-up | ...
     rates=$(grep '^| [bm]' <<<"$out" | awk -F'|' '{
-      split($2, w, ","); gsub(/^ +| +$/, "", w[1]); gsub(/ /, "", $3); gsub(/ /, "", $5); gsub(/ /, "", $6);
-      printf "%s, %s thr: %s%s | ", w[1], $3, $5, ($6 != "" ? " (" $6 "x)" : "") }')
+      name = $2; sub(/, e = .*/, "", name); gsub(/^ +| +$/, "", name); gsub(/ /, "", $3); gsub(/ /, "", $5); gsub(/ /, "", $6);
+      printf "%s, %s thr: %s%s | ", name, $3, $5, ($6 != "" ? " (" $6 "x)" : "") }')
     printf '%s round %d %s %s | %s\n' "$(date -u +%H:%M:%S)" "$round" "$side" "${trip:-n/a}" "$rates"
   done
 done
