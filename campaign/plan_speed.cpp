@@ -17,7 +17,10 @@ namespace {
 // runs: the preparation before shear is outside them, as it is outside the plan's
 // particle-steps (a whole run of strain 1 + 2 at bi N = 2401 runs at ~0.96× the step rate
 // since the FIRE preparation of revision 6).
-// N = 2401: mono φ = 0.50 2.54e8 (2.46e8–2.54e8), bi φ = 0.80 1.83e8 (1.81e8–1.83e8),
+// N = 2401: mono φ = 0.50 2.77e8 (2.77e8–2.79e8: the engine of 6b3beaa, whose list builds lost
+// their integer divisions, five runs at 06:25 UTC on 2026-12-22; a dilute run rebuilds every ~47
+// steps, so it gained 10 % where the other cases moved by ≤ 2 %: bi φ = 0.80 1.82e8–1.84e8 and
+// N = 20000 1.69e8–1.71e8 in the same runs; 35df121 gave 2.54e8, 2.46e8–2.54e8), bi φ = 0.80 1.83e8 (1.81e8–1.83e8),
 // φ = 0.82 1.48e8 (1.46e8–1.52e8), φ = 0.84 8.97e7 (8.82e7–9.01e7), φ = 0.86 6.03e7
 // (5.97e7–6.14e7), above jamming φ = 0.90 4.77e7 (4.63e7–4.83e7; bench case bi2401x, a list
 // build every 25 steps); contacts per particle Z 0.04, 0.21, 0.52, 2.06, 3.62, 4.54. The
@@ -26,7 +29,7 @@ namespace {
 // 0.95, 0.97, 0.92 (0.98 on d3d43fb), 0.81 of the N = 2401 rate at N = 64, 256, 512, 20000,
 // 200 000; c5ca259's with 637b6c4's near jamming, 2026-12-12/13; before that 78fedba's.)
 constexpr std::array<std::array<double, 2>, 6> by_phi = {
-    {{0.50, 2.54e8}, {0.80, 1.83e8}, {0.82, 1.48e8}, {0.84, 8.97e7}, {0.86, 6.03e7}, {0.90, 4.77e7}}};
+    {{0.50, 2.77e8}, {0.80, 1.83e8}, {0.82, 1.48e8}, {0.84, 8.97e7}, {0.86, 6.03e7}, {0.90, 4.77e7}}};
 // Rate at N relative to N = 2401 (bi φ = 0.80, same runs): N = 64 1.40e8 (1.37e8–1.41e8),
 // 256 1.62e8 (1.61e8–1.63e8), 512 1.75e8 (1.74e8–1.76e8), where each step's fixed costs weigh;
 // 20000 1.68e8 (1.64e8–1.71e8), 200 000 1.47e8 (1.40e8–1.52e8: the pair loop and builds

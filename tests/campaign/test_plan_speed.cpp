@@ -17,7 +17,7 @@ using namespace jamflow::testing;
 
 TEST(PlanSpeed, TableAtItsPointsBetweenAndBeyond) {
   // 35df121, one thread, the median of five runs: README "Speed", "Current figures".
-  EXPECT_DOUBLE_EQ(table_speed(0.50, 2401), 2.54e8);
+  EXPECT_DOUBLE_EQ(table_speed(0.50, 2401), 2.77e8);
   EXPECT_DOUBLE_EQ(table_speed(0.80, 2401), 1.83e8);
   EXPECT_DOUBLE_EQ(table_speed(0.82, 2401), 1.48e8);
   EXPECT_DOUBLE_EQ(table_speed(0.84, 2401), 8.97e7);
@@ -25,12 +25,12 @@ TEST(PlanSpeed, TableAtItsPointsBetweenAndBeyond) {
   EXPECT_DOUBLE_EQ(table_speed(0.90, 2401), 4.77e7);
   EXPECT_NEAR(table_speed(0.88, 2401), std::sqrt(6.03e7 * 4.77e7), 1e-6 * 5e7);
   EXPECT_NEAR(table_speed(0.83, 2401), std::sqrt(1.48e8 * 8.97e7), 1e-6 * 1e8);  // log-linear in φ
-  EXPECT_NEAR(table_speed(0.65, 2401), std::sqrt(2.54e8 * 1.83e8), 1e-6 * 2e8);
+  EXPECT_NEAR(table_speed(0.65, 2401), std::sqrt(2.77e8 * 1.83e8), 1e-6 * 2e8);
   EXPECT_NEAR(table_speed(0.80, 20000), 1.68e8, 1e-6 * 1.7e8);
   EXPECT_NEAR(table_speed(0.80, 200000), 1.47e8, 1e-6 * 1.47e8);
   EXPECT_NEAR(table_speed(0.84, 20000), 8.97e7 * 1.68 / 1.83, 1e-6 * 7e7);  // φ and N factorise
   EXPECT_NEAR(table_speed(0.80, std::sqrt(2401.0 * 20000)), std::sqrt(1.83e8 * 1.68e8), 1e-6 * 1.5e8);  // log-log in N
-  EXPECT_DOUBLE_EQ(table_speed(0.30, 2401), 2.54e8);  // clamped at the ends
+  EXPECT_DOUBLE_EQ(table_speed(0.30, 2401), 2.77e8);  // clamped at the ends
   EXPECT_DOUBLE_EQ(table_speed(0.95, 2401), 4.77e7);
   EXPECT_NEAR(table_speed(0.80, 64), 1.40e8, 1e-6 * 1.4e8);  // small boxes: the step's fixed costs
   EXPECT_NEAR(table_speed(0.80, 128), std::sqrt(1.40e8 * 1.62e8), 1e-6 * 1.5e8);
