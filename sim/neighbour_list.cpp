@@ -217,7 +217,7 @@ void scan_pairs(const State& s, const BuildScratch& b, int a0, int a1, BuildScra
   // Each cell of a's 3 × 3 stencil is visited once (nx, ny >= 3) and a pair within range of
   // a cell-list neighbour is seen only through the image the visit implies (range <= L/3),
   // so that image is the nearest one: no rounding per candidate.
-  // No integer division in this loop (it ran ten per particle, ~40 % of the scan): particles
+  // No integer division in this loop (ten per particle cost 17 % of the scan): particles
   // come in cell order, so the row only ever steps up, and a column leaves [0, nx) by less than
   // two widths of the grid (|x − shift δ| < 2L, range < L/3).
   const int nx = b.nx, ny = b.nx;
