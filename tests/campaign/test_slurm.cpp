@@ -84,8 +84,11 @@ bool queue_empty(const std::string& job) {
 TEST(Slurm, ArrayOfFourRunsOneCancelledAndResumed) {
   if (!g_skip_reason.empty()) GTEST_SKIP() << g_skip_reason;
   ScratchDir d;
+  // Long enough that the cancel lands mid-run: the first checkpoint comes after 0.2 s, and with
+  // strain_sample 3 the engine of 2026-12-22 finished a run in 0.29 s, before scancel's SIGTERM
+  // arrived (one fresh-clone CI in four failed so). Strain 15 gives ~1.2 s per run.
   write_text(d / "c.json", R"({"name": "slurm4", "description": "four runs as one SLURM array",
-    "base": {"N": 1024, "e": 0.9, "tau_c": 0.001, "strain_equil": 0.3, "strain_sample": 3, "seed": 5},
+    "base": {"N": 1024, "e": 0.9, "tau_c": 0.001, "strain_equil": 0.3, "strain_sample": 15, "seed": 5},
     "sweep": {"product": [{"phi": [0.70, 0.72, 0.74, 0.76]}]},
     "run": {"checkpoint_interval_s": 0.2, "slurm": {"array_throttle": 4, "partition": "ci"}}})");
   const fs::path ws = d / "ws";
