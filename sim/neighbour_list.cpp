@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 #include "sim/lees_edwards_box.hpp"
 
 namespace jamflow::sim {
@@ -54,30 +53,26 @@ void prepare_build(State& s, BuildScratch& b, int chunks) {
   b.parts.resize(static_cast<std::size_t>(chunks));
 }
 
-/// Phase 1b (chunk c of particles [p0, p1), any thread): the old list's touching pairs whose i
-/// is in [p0, p1), by their particles' current numbers. Each of the list's two segments
-/// (interior, image) is sorted by i as builds leave it, so a chunk's pairs are a run of each,
-/// and their contact flags were stamped by the thread that owns i: read by that thread only,
-/// where one thread reading every flag held a thread's lines shared (its next build, copying its
-/// pairs, then paid for each of them: at N = 20000, 350 against 130 kcycles). Split points are
-/// made non-decreasing, so a list in any other order is still read once, whole.
-void collect_old_contacts(const State& s, BuildScratch& b, int c, int chunks) {
+/// Phase 1b (chunk c, particles [p0, p1), any thread): the old list's touching pairs whose i is
+/// in [p0, p1), by their particles' current numbers. Each of the list's two segments (interior,
+/// image) is sorted by i, as builds leave it (assign_thread_pairs relies on it too), so the
+/// chunk's pairs are a run of each, and their contact flags were stamped by the thread that owns
+/// i: read by that thread only, where one thread reading every flag held a thread's lines shared
+/// (its next build, copying its pairs, then paid for each of them: at N = 20000, 350 against 130
+/// kcycles). The first and last chunk take their segments' ends without a search, so a build of
+/// one chunk reads a list in any order.
+void collect_old_contacts(const State& s, BuildScratch& b, int c, int chunks, std::int32_t p0, std::int32_t p1) {
   const NeighbourList& list = s.list;
   BuildScratch::Part& part = b.parts[c];
   part.touching_i.clear(), part.touching_j.clear();
-  // Where chunk u's run of a segment [begin, end) starts: the first pair with i >= its first
-  // particle, and no earlier than where chunk u − 1's starts.
-  const auto split = [&](std::size_t begin, std::size_t end, int u) {
-    std::size_t at = begin;
-    for (int v = 1; v <= u; ++v) {
-      const auto p0 = static_cast<std::int32_t>(static_cast<long long>(s.N) * v / chunks);
-      at = static_cast<std::size_t>(std::lower_bound(list.i.begin() + at, list.i.begin() + end, p0) - list.i.begin());
-    }
-    return u == chunks ? end : at;
-  };
-  for (const auto& [begin, end] : {std::pair{std::size_t{0}, list.interior}, std::pair{list.interior, list.i.size()}})
-    for (std::size_t k = split(begin, end, c), k1 = split(begin, end, c + 1); k < k1; ++k)
+  for (const auto& [begin, end] : {std::pair{std::size_t{0}, list.interior}, std::pair{list.interior, list.i.size()}}) {
+    auto first_at_least = [&, begin = begin, end = end](std::int32_t p) {
+      return static_cast<std::size_t>(std::lower_bound(list.i.begin() + begin, list.i.begin() + end, p) - list.i.begin());
+    };
+    const std::size_t k0 = c == 0 ? begin : first_at_least(p0), k1 = c + 1 == chunks ? end : first_at_least(p1);
+    for (std::size_t k = k0; k < k1; ++k)
       if (list.touching(k)) part.touching_i.push_back(list.i[k]), part.touching_j.push_back(list.j[k]);
+  }
 }
 
 /// Phase 2 (particles [k0, k1), any thread): back into the box (the image codes of the new
@@ -306,7 +301,7 @@ void build_neighbour_list_in_team(State& s, BuildScratch& b, const TeamMember& t
   team.single([&] { prepare_build(s, b, chunks); });
   auto lo = [&](int c) { return static_cast<int>(static_cast<long long>(s.N) * c / chunks); };
   team.each(chunks, [&](int c) {
-    collect_old_contacts(s, b, c, chunks);
+    collect_old_contacts(s, b, c, chunks, lo(c), lo(c + 1));
     box_and_cell(s, b, lo(c), lo(c + 1));
   });
   team.barrier();
