@@ -140,8 +140,8 @@ std::size_t state_bytes(const State& s) {
   std::size_t b = 0;
   for (const auto* v : {&s.xy, &s.vx, &s.vy, &s.fx, &s.fy, &s.diameter, &s.ux, &s.uy})
     b += heap_bytes(*v);
-  b += heap_bytes(s.id) + heap_bytes(s.list.i) + heap_bytes(s.list.j) + heap_bytes(s.list.in_contact) +
-       heap_bytes(s.list.image) + heap_bytes(s.list.range2) + heap_bytes(s.list.incoming) +
+  b += heap_bytes(s.id) + heap_bytes(s.list.xy_byte_i) + heap_bytes(s.list.xy_byte_j) +
+       heap_bytes(s.list.in_contact) + heap_bytes(s.list.image) + heap_bytes(s.list.range2) + heap_bytes(s.list.incoming) +
        heap_bytes(s.list.own) + kept_build_scratch_bytes();
   return b;
 }
@@ -191,7 +191,7 @@ struct Row {
   const double cpu = cpu_seconds() - c0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   const double ps = static_cast<double>(steps) * s.N;
-  return {ps / cpu, ps / wall, static_cast<double>(s.list.i.size()) / s.N,
+  return {ps / cpu, ps / wall, static_cast<double>(s.list.size()) / s.N,
           static_cast<double>(steps) / static_cast<double>(std::max<long long>(1, s.list.builds - builds0)),
           nZ ? Zsum / static_cast<double>(nZ) : 0.0, static_cast<double>(state_bytes(s)) / s.N};
 }

@@ -50,8 +50,11 @@ void fill(hid_t f, const nlohmann::json& parameters, const Checkpoint& c) {
   }
   {
     h5::Handle g = h5::create_group(f, "list");
-    h5::write(g.id(), "i", s.list.i);
-    h5::write(g.id(), "j", s.list.j);
+    // The pairs by particle number, as the file has always held them (the list keeps offsets).
+    std::vector<std::int32_t> i(s.list.size()), j(s.list.size());
+    for (std::size_t k = 0; k < i.size(); ++k) i[k] = s.list.i(k), j[k] = s.list.j(k);
+    h5::write(g.id(), "i", i);
+    h5::write(g.id(), "j", j);
     h5::write(g.id(), "in_contact", s.list.contact_flags());
     h5::write(g.id(), "image", s.list.image);
     h5::attr(g.id(), "skin", s.list.skin);
@@ -134,21 +137,26 @@ Checkpoint read(const std::filesystem::path& path, const nlohmann::json& paramet
   }
   {
     h5::Handle g = h5::open_group(f.id(), "list");
-    s.list.i = h5::read_ints(g.id(), "i");
-    s.list.j = h5::read_ints(g.id(), "j");
+    const std::vector<std::int32_t> i = h5::read_ints(g.id(), "i"), j = h5::read_ints(g.id(), "j");
     s.list.in_contact = h5::read_bytes(g.id(), "in_contact");
     s.list.contact_stamp = 1;  // the file holds 0/1 flags
     s.list.image = h5::read_bytes(g.id(), "image");
-    if (s.list.image.size() != s.list.i.size() || s.list.in_contact.size() != s.list.i.size())
+    s.list.interior = static_cast<std::size_t>(h5::attr_int(g.id(), "interior"));
+    if (j.size() != i.size() || s.list.image.size() != i.size() || s.list.in_contact.size() != i.size() ||
+        s.list.interior > i.size())
       throw std::runtime_error("checkpoint: inconsistent neighbour list");
-    if (s.list.interior > s.list.i.size()) throw std::runtime_error("checkpoint: inconsistent neighbour list");
+    s.list.xy_byte_i.resize(i.size()), s.list.xy_byte_j.resize(i.size());
+    for (std::size_t k = 0; k < i.size(); ++k) {
+      if (i[k] < 0 || i[k] >= s.N || j[k] < 0 || j[k] >= s.N)
+        throw std::runtime_error("checkpoint: neighbour list names a particle beyond N");
+      s.list.xy_byte_i[k] = NeighbourList::xy_byte(i[k]), s.list.xy_byte_j[k] = NeighbourList::xy_byte(j[k]);
+    }
     s.list.skin = h5::attr_double(g.id(), "skin");
     s.list.sigma_max = h5::attr_double(g.id(), "sigma_max");
     s.list.strain_since_build = h5::attr_double(g.id(), "strain_since_build");
     s.list.max_drift2 = h5::attr_double(g.id(), "max_drift2");
     s.list.builds = h5::attr_int(g.id(), "builds");
     s.list.offset_wraps = h5::attr_int(g.id(), "offset_wraps");
-    s.list.interior = static_cast<std::size_t>(h5::attr_int(g.id(), "interior"));
   }
   {
     Sampler& m = c.sampler;

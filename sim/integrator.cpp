@@ -253,7 +253,7 @@ void complete_kick(State& s) {
 }
 
 PairSums initial_forces(State& s, const SpringDashpot& law, bool track) {
-  if (s.list.i.empty() && s.list.builds == 0) build_neighbour_list(s);
+  if (s.list.size() == 0 && s.list.builds == 0) build_neighbour_list(s);
   return compute_pair_forces(s, law, false, track);
 }
 

@@ -33,8 +33,8 @@ double range2_of(const State& s, std::int32_t i, std::int32_t j) {
 
 void set_pair_ranges(State& s) {
   NeighbourList& list = s.list;
-  list.range2.resize(list.i.size());
-  for (std::size_t k = 0; k < list.i.size(); ++k) list.range2[k] = range2_of(s, list.i[k], list.j[k]);
+  list.range2.resize(list.size());
+  for (std::size_t k = 0; k < list.size(); ++k) list.range2[k] = range2_of(s, list.i(k), list.j(k));
 }
 
 namespace {
@@ -65,13 +65,15 @@ void collect_old_contacts(const State& s, BuildScratch& b, int c, int chunks, st
   const NeighbourList& list = s.list;
   BuildScratch::Part& part = b.parts[c];
   part.touching_i.clear(), part.touching_j.clear();
-  for (const auto& [begin, end] : {std::pair{std::size_t{0}, list.interior}, std::pair{list.interior, list.i.size()}}) {
+  const auto& first = list.xy_byte_i;
+  for (const auto& [begin, end] : {std::pair{std::size_t{0}, list.interior}, std::pair{list.interior, list.size()}}) {
     auto first_at_least = [&, begin = begin, end = end](std::int32_t p) {
-      return static_cast<std::size_t>(std::lower_bound(list.i.begin() + begin, list.i.begin() + end, p) - list.i.begin());
+      return static_cast<std::size_t>(
+          std::lower_bound(first.begin() + begin, first.begin() + end, NeighbourList::xy_byte(p)) - first.begin());
     };
     const std::size_t k0 = c == 0 ? begin : first_at_least(p0), k1 = c + 1 == chunks ? end : first_at_least(p1);
     for (std::size_t k = k0; k < k1; ++k)
-      if (list.touching(k)) part.touching_i.push_back(list.i[k]), part.touching_j.push_back(list.j[k]);
+      if (list.touching(k)) part.touching_i.push_back(list.i(k)), part.touching_j.push_back(list.j(k));
   }
 }
 
@@ -266,7 +268,7 @@ void place_parts(State& s, BuildScratch& b) {
     if (v.capacity() < at) v.reserve(at + at / 16);
     v.resize(at);
   };
-  fit(list.i), fit(list.j), fit(list.image), fit(list.range2), fit(list.in_contact);
+  fit(list.xy_byte_i), fit(list.xy_byte_j), fit(list.image), fit(list.range2), fit(list.in_contact);
 }
 
 /// Phase 8 (part c, any thread): its pairs copied into place with their σ_ij² and the
@@ -274,7 +276,8 @@ void place_parts(State& s, BuildScratch& b) {
 void copy_part(State& s, const BuildScratch& b, const BuildScratch::Part& part) {
   NeighbourList& list = s.list;
   auto put = [&](std::size_t k, std::int32_t i, std::int32_t j, std::uint8_t code) {
-    list.i[k] = i, list.j[k] = j, list.image[k] = code;
+    list.xy_byte_i[k] = NeighbourList::xy_byte(i), list.xy_byte_j[k] = NeighbourList::xy_byte(j);
+    list.image[k] = code;
     list.range2[k] = range2_of(s, i, j);
     list.in_contact[k] = was_touching(b, i, j) ? list.contact_stamp : 0;
   };

@@ -13,8 +13,8 @@ namespace jamflow::sim {
 
 double elastic_energy(const State& s) {
   double e = 0;
-  for (std::size_t k = 0; k < s.list.i.size(); ++k) {
-    const int i = s.list.i[k], j = s.list.j[k];
+  for (std::size_t k = 0; k < s.list.size(); ++k) {
+    const int i = s.list.i(k), j = s.list.j(k);
     const PairVector r = nearest_image(s.x(i), s.y(i), s.x(j), s.y(j), s.L, 1 / s.L, s.offset);
     const double sigma = 0.5 * (s.diameter[i] + s.diameter[j]);
     const double d = sigma - std::sqrt(r.dx * r.dx + r.dy * r.dy);

@@ -64,7 +64,9 @@ void assign_thread_pairs(State& s, int threads) {
   list.own.resize(threads + 1);
   for (int t = 0; t <= threads; ++t) {
     const std::int32_t lo = particles_begin(s.N, t, threads);
-    list.own[t] = static_cast<std::size_t>(std::lower_bound(list.i.begin(), list.i.begin() + interior, lo) - list.i.begin());
+    const auto& first = list.xy_byte_i;
+    list.own[t] = static_cast<std::size_t>(
+        std::lower_bound(first.begin(), first.begin() + interior, NeighbourList::xy_byte(lo)) - first.begin());
   }
   list.incoming.assign(list.own.begin(), list.own.end() - 1);
   // The thread of each pair's j, where it is a later one than i's: that thread must start there.
@@ -75,8 +77,8 @@ void assign_thread_pairs(State& s, int threads) {
   for (int t = 0; t + 1 < threads; ++t) {
     const std::int32_t hi = particles_begin(s.N, t + 1, threads);
     for (std::size_t k = list.own[t]; k < list.own[t + 1]; ++k)
-      if (list.j[k] >= hi) {
-        const int u = thread_of(list.j[k]);
+      if (list.j(k) >= hi) {
+        const int u = thread_of(list.j(k));
         list.incoming[u] = std::min(list.incoming[u], k);
       }
   }

@@ -3,11 +3,12 @@
 // three-operand encodings (pair_forces_avx.cpp, -mavx, no FMA: the same IEEE operations in the
 // same order, so the same bits; pair_forces.cpp picks one at run time). Included only there.
 // Contacts are rare (~0.2 per particle at φ = 0.80 against ~3 list pairs per particle), so
-// the loop is mostly a distance test and a well-predicted branch: the hot path is two index
-// loads, one 16-byte load and subtraction of interleaved (x, y) per particle, the squared
+// the loop is mostly a distance test and a well-predicted branch: the hot path is two loads of
+// byte offsets, one 16-byte load and subtraction of interleaved (x, y) per particle, the squared
 // distance against the pair's stored σ_ij², and a branch; contact flags are stamped only
-// for pairs in contact (NeighbourList::in_contact). Near jamming, where a third of the pairs
-// touch and that branch is mispredicted, blocks of pairs take two passes instead (pair_range).
+// for pairs in contact (NeighbourList::in_contact). From ~3 % of the pairs in contact (bi
+// φ = 0.80 has ~4 %), where that branch is mispredicted often enough, blocks of pairs take two
+// passes instead (pair_range).
 // Pairs inside the box come first and need no image shift; the few across a boundary follow.
 
 #include <algorithm>
@@ -40,8 +41,8 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
   const double* __restrict vx = s.vx.data();
   const double* __restrict vy = s.vy.data();
   const double* __restrict diameter = s.diameter.data();
-  const std::uint32_t* __restrict li = reinterpret_cast<const std::uint32_t*>(s.list.i.data());
-  const std::uint32_t* __restrict lj = reinterpret_cast<const std::uint32_t*>(s.list.j.data());
+  const std::uint32_t* __restrict byte_i = s.list.xy_byte_i.data();
+  const std::uint32_t* __restrict byte_j = s.list.xy_byte_j.data();
   const double* __restrict cut2 = s.list.range2.data();
   const std::uint8_t* __restrict code = s.list.image.data();
   double worst = sums.worst_overlap, vir = 0, vir_xy = 0;
@@ -95,7 +96,7 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
   // drift next writes it (N = 20000 on 2 threads: ~80 such lines per thread per step, the
   // drift 30 → 22 µs per thread). Nothing of such a pair is this thread's, so the same bits.
   auto neither_owned = [&](std::size_t k) {
-    if constexpr (Shifted && Owned) return !owned.has(li[k]) && !owned.has(lj[k]);
+    if constexpr (Shifted && Owned) return !owned.has(byte_i[k] >> 4) && !owned.has(byte_j[k] >> 4);
     return false;
   };
   // The first block, walked in one pass before anything is known, is short: a small system's
@@ -107,28 +108,48 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
     stop = std::min(end, base + (base == begin ? first_block : block));
     std::size_t hits = 0;
     if (two_pass) {
-      for (std::size_t k = base; k < stop; ++k) {
+      std::size_t k = base;
+      if constexpr (!Shifted) {
+        // Two pairs at a time: both squared distances in one register (x² + y², the sum of
+        // separation(), which adds y² + x²: IEEE addition commutes, so the same values), one
+        // compare, both offsets written, each kept by its bit of the mask. Pass one's cost
+        // is what made two passes pay only near jamming (N = 20000, φ = 0.80: +3 %).
+        typedef long long v2i __attribute__((vector_size(16)));
+        for (; k + 1 < stop; k += 2) {
+          const v2d d0 = *reinterpret_cast<const v2d*>(xy + byte_i[k]) - *reinterpret_cast<const v2d*>(xy + byte_j[k]);
+          const v2d d1 =
+              *reinterpret_cast<const v2d*>(xy + byte_i[k + 1]) - *reinterpret_cast<const v2d*>(xy + byte_j[k + 1]);
+          const v2d q0 = d0 * d0, q1 = d1 * d1;
+          const v2d r2 = __builtin_shuffle(q0, q1, v2i{0, 2}) + __builtin_shuffle(q0, q1, v2i{1, 3});
+          v2d c;
+          __builtin_memcpy(&c, cut2 + k, sizeof c);  // (k may be odd: an unaligned load)
+          const unsigned m = static_cast<unsigned>(__builtin_ia32_movmskpd(reinterpret_cast<v2d>(r2 < c)));
+          hit[hits] = static_cast<std::uint16_t>(k - base);
+          hits += m & 1;
+          hit[hits] = static_cast<std::uint16_t>(k + 1 - base);
+          hits += m >> 1;
+        }
+      }
+      for (; k < stop; ++k) {
         if (neither_owned(k)) continue;
         v2d d;
-        const double r2 = separation(k, static_cast<std::size_t>(li[k]) << 4, static_cast<std::size_t>(lj[k]) << 4, d);
+        const double r2 = separation(k, byte_i[k], byte_j[k], d);
         hit[hits] = static_cast<std::uint16_t>(k - base);
         hits += r2 < cut2[k];
       }
       for (std::size_t h = 0; h < hits; ++h) {
-        const std::size_t k = base + hit[h], i = li[k], j = lj[k];
+        const std::size_t k = base + hit[h];
         v2d d;
-        const double r2 = separation(k, i << 4, j << 4, d);  // again: the same bits as pass one
-        contact(k, i, j, d, r2);
+        const double r2 = separation(k, byte_i[k], byte_j[k], d);  // again: the same bits as pass one
+        contact(k, byte_i[k] >> 4, byte_j[k] >> 4, d, r2);
       }
     } else {
 #pragma GCC unroll 2
       for (std::size_t k = base; k < stop; ++k) {
-        // Byte offsets of the (x, y) pairs: the hot path keeps only these, and the contact path
-        // shifts them back (the empty asm hides that oi is li[k] << 4, or GCC keeps a copy of
-        // li[k] in a register for the rare contact: three register moves per pair).
+        // The byte offsets of the (x, y) pairs, as the list keeps them; the contact path shifts
+        // them back to particle numbers.
         if (neither_owned(k)) continue;
-        std::size_t oi = static_cast<std::size_t>(li[k]) << 4, oj = static_cast<std::size_t>(lj[k]) << 4;
-        asm("" : "+r"(oi), "+r"(oj));
+        const std::size_t oi = byte_i[k], oj = byte_j[k];
         v2d d;
         const double r2 = separation(k, oi, oj, d);
         if (r2 < cut2[k]) [[unlikely]] {
@@ -137,9 +158,9 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
         }
       }
     }
-    // Two passes from 1/16 of the pairs in contact: at ~4 % (bi φ = 0.80) both ways cost the
-    // same, at ~2 % (mono φ = 0.50) two passes are 4–9 % slower, at 37 % ~1.55× faster.
-    two_pass = pass == PairPass::two || (pass == PairPass::automatic && hits * 16 > stop - base);
+    // Two passes from 1/32 of the pairs in contact: at ~4 % (bi φ = 0.80) they are 1–3 % faster,
+    // at ~2 % (mono φ = 0.50) ~8 % slower, at 37 % ~1.55× faster.
+    two_pass = pass == PairPass::two || (pass == PairPass::automatic && hits * 32 > stop - base);
   }
   sums.worst_overlap = worst;
   sums.worst_particle = worst_particle;
@@ -159,7 +180,7 @@ PairSums pairs(State& s, const PairStep& ps, std::size_t begin, std::size_t end,
   pair_range<Virial, Track, false, Owned>(s, touching, ps.zeta, ps.stamp, ps.images, ps.pass, begin, end, fx, fy,
                                           owned, sums);
   pair_range<Virial, Track, true, Owned>(s, touching, ps.zeta, ps.stamp, ps.images, ps.pass, s.list.interior,
-                                         s.list.i.size(), fx, fy, owned, sums);
+                                         s.list.size(), fx, fy, owned, sums);
   return sums;
 }
 

@@ -12,7 +12,15 @@ namespace jamflow::sim {
 
 /// Half Verlet list (i < j in the current particle order) with per-pair contact flags.
 struct NeighbourList {
-  std::vector<std::int32_t> i, j;
+  /// Pair k joins particles i(k) and j(k), kept as the byte offsets of their (x, y) in
+  /// State::xy, 16 i and 16 j (N ≤ 1e8 fits in 32 bits): the pair loop addresses the positions
+  /// without shifting an index (two instructions of ~12 per pair, +3–4 % at N = 2401), and
+  /// the list holds no second copy of the pairs.
+  std::vector<std::uint32_t> xy_byte_i, xy_byte_j;
+  std::size_t size() const { return xy_byte_i.size(); }
+  std::int32_t i(std::size_t k) const { return static_cast<std::int32_t>(xy_byte_i[k] >> 4); }
+  std::int32_t j(std::size_t k) const { return static_cast<std::int32_t>(xy_byte_j[k] >> 4); }
+  static std::uint32_t xy_byte(std::int32_t p) { return static_cast<std::uint32_t>(p) << 4; }
   /// Pair k overlapped at the last tracked force evaluation exactly when in_contact[k] ==
   /// contact_stamp: each tracked evaluation takes the next stamp and writes it only for the
   /// pairs in contact, so the ~93 % of pairs not touching cost no store (touching()).

@@ -26,7 +26,7 @@ std::set<std::pair<int, int>> by_id(const State& s, const std::vector<std::pair<
 
 std::vector<std::pair<int, int>> list_pairs(const State& s) {
   std::vector<std::pair<int, int>> out;
-  for (std::size_t k = 0; k < s.list.i.size(); ++k) out.emplace_back(s.list.i[k], s.list.j[k]);
+  for (std::size_t k = 0; k < s.list.size(); ++k) out.emplace_back(s.list.i(k), s.list.j(k));
   return out;
 }
 
@@ -126,7 +126,7 @@ TEST(NeighbourList, RebuildCarriesTheContactsOverSoNoneIsCountedNew) {
     EXPECT_EQ(again.new_contacts, 0) << N;
     // Against brute force: the flags mark exactly the touching pairs of the new list.
     long long flagged = 0;
-    for (std::size_t k = 0; k < s.list.i.size(); ++k) flagged += s.list.touching(k);
+    for (std::size_t k = 0; k < s.list.size(); ++k) flagged += s.list.touching(k);
     EXPECT_EQ(flagged, static_cast<long long>(brute_force_pairs(s, 0.0).size())) << N;
   }
 }
@@ -149,8 +149,8 @@ TEST(NeighbourList, AScratchKeptFromBuildToBuildGivesAFreshScratchsList) {
       BuildScratch own;
       build_neighbour_list_in_team(fresh, own, TeamMember{}, 1);
       run_in_team(team, [&](const TeamMember& member) { build_neighbour_list_in_team(reused, kept, member, team); });
-      EXPECT_EQ(fresh.list.i, reused.list.i) << next->N << ' ' << team;
-      EXPECT_EQ(fresh.list.j, reused.list.j);
+      EXPECT_EQ(fresh.list.xy_byte_i, reused.list.xy_byte_i) << next->N << ' ' << team;
+      EXPECT_EQ(fresh.list.xy_byte_j, reused.list.xy_byte_j);
       EXPECT_EQ(fresh.list.image, reused.list.image);
       EXPECT_EQ(fresh.list.contact_flags(), reused.list.contact_flags());
       EXPECT_EQ(fresh.id, reused.id);
@@ -203,7 +203,7 @@ TEST(LeesEdwards, ContactAcrossTheTopAtLargeOffsetUsesTheImageTwoBoxesAway) {
   s.set_positions({0.05, 9.85}, {4.8, -4.8});
   s.diameter = {1.0, 1.0};
   build_neighbour_list(s);
-  ASSERT_EQ(s.list.i.size(), 1u);
+  ASSERT_EQ(s.list.size(), 1u);
   const PairSums sums = compute_pair_forces(s, SpringDashpot{0.0}, true, false);
   EXPECT_EQ(sums.contacts, 1);
   // r_ij = (0.3, −0.4), r = 0.5, overlap 0.5: f = k δ = 0.5 along r̂ on i (current order).

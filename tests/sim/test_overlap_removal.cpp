@@ -104,8 +104,8 @@ TEST(OverlapRemoval, TheListStaysCompleteWhileTheDisksMove) {
   const OverlapRemoval r = remove_overlaps(s);
   EXPECT_GT(s.list.builds, 1);  // the disks moved by more than the skin allows
   std::set<std::pair<int, int>> listed;
-  for (std::size_t k = 0; k < s.list.i.size(); ++k) listed.insert(std::minmax(s.list.i[k], s.list.j[k]));
-  EXPECT_EQ(listed.size(), s.list.i.size());
+  for (std::size_t k = 0; k < s.list.size(); ++k) listed.insert(std::minmax(s.list.i(k), s.list.j(k)));
+  EXPECT_EQ(listed.size(), s.list.size());
   for (auto [i, j] : brute_force_pairs(s, 0.0)) EXPECT_TRUE(listed.count(std::minmax(i, j))) << i << " " << j;
   EXPECT_TRUE(std::isfinite(r.energy_per_particle));
   EXPECT_LT(worst_overlap(s), 0.3);  // the engine's failure bound
