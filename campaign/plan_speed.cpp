@@ -10,36 +10,34 @@
 namespace jamflow::campaign {
 namespace {
 
-// The engine of 35df121 (README "Speed", "Current figures"; the per-particle arrays on
-// different cache sets since d3d43fb and 35df121): bench_engine on one thread, the median of
-// five runs of every case of the bench on a quiet host, 2026-12-22 00:31–00:36 UTC. These are
-// timed sheared steps (--particle-steps 3e8, after strain 2) on that one machine, not whole
-// runs: the preparation before shear is outside them, as it is outside the plan's
-// particle-steps (a whole run of strain 1 + 2 at bi N = 2401 runs at ~0.96× the step rate
-// since the FIRE preparation of revision 6).
-// N = 2401: mono φ = 0.50 2.77e8 (2.77e8–2.79e8: the engine of 6b3beaa, whose list builds lost
-// their integer divisions, five runs at 06:25 UTC on 2026-12-22; a dilute run rebuilds every ~47
-// steps, so it gained 10 % where the other cases moved by ≤ 2 %: bi φ = 0.80 1.82e8–1.84e8 and
-// N = 20000 1.69e8–1.71e8 in the same runs; 35df121 gave 2.54e8, 2.46e8–2.54e8), bi φ = 0.80 1.83e8 (1.81e8–1.83e8),
-// φ = 0.82 1.48e8 (1.46e8–1.52e8), φ = 0.84 8.97e7 (8.82e7–9.01e7), φ = 0.86 6.03e7
-// (5.97e7–6.14e7), above jamming φ = 0.90 4.77e7 (4.63e7–4.83e7; bench case bi2401x, a list
+// The engine of c649398 (README "Speed", "Engine of c649398": the list keeps byte offsets,
+// pass one tests two pairs at a time): bench_engine on one thread, the median of five runs of
+// every case of the bench, 2026-12-22 08:04–08:10 UTC. These are timed sheared steps
+// (--particle-steps 3e8, after strain 2) on that one machine, not whole runs: the preparation
+// before shear is outside them, as it is outside the plan's particle-steps (a whole run of
+// strain 1 + 2 at bi N = 2401 runs at ~0.96× the step rate since the FIRE preparation of
+// revision 6).
+// N = 2401: mono φ = 0.50 2.80e8 (2.78e8–2.82e8), bi φ = 0.80 1.95e8 (1.86e8–1.96e8),
+// φ = 0.82 1.67e8 (1.62e8–1.67e8), φ = 0.84 9.47e7 (9.32e7–9.53e7), φ = 0.86 6.36e7
+// (6.32e7–6.43e7), above jamming φ = 0.90 5.07e7 (5.01e7–5.12e7; bench case bi2401x, a list
 // build every 25 steps); contacts per particle Z 0.04, 0.21, 0.52, 2.06, 3.62, 4.54. The
 // dispersity matters through φ alone here: what costs is the contacts per particle.
-// (Before: 2f3acb6's, 2026-12-21: 2.34e8, 1.72e8, 1.45e8, 8.67e7, 5.82e7, 4.69e7, and 0.83,
-// 0.95, 0.97, 0.92 (0.98 on d3d43fb), 0.81 of the N = 2401 rate at N = 64, 256, 512, 20000,
-// 200 000; c5ca259's with 637b6c4's near jamming, 2026-12-12/13; before that 78fedba's.)
+// (Before: 35df121's and 6b3beaa's, 2026-12-22: 2.77e8, 1.83e8, 1.48e8, 8.97e7, 6.03e7, 4.77e7,
+// and 0.77, 0.89, 0.96, 0.92, 0.80 of the N = 2401 rate at N = 64, 256, 512, 20000, 200 000;
+// 2f3acb6's, 2026-12-21: 2.34e8, 1.72e8, 1.45e8, 8.67e7, 5.82e7, 4.69e7, and 0.83, 0.95, 0.97,
+// 0.92, 0.81; c5ca259's with 637b6c4's near jamming, 2026-12-12/13; before that 78fedba's.)
 constexpr std::array<std::array<double, 2>, 6> by_phi = {
-    {{0.50, 2.77e8}, {0.80, 1.83e8}, {0.82, 1.48e8}, {0.84, 8.97e7}, {0.86, 6.03e7}, {0.90, 4.77e7}}};
-// Rate at N relative to N = 2401 (bi φ = 0.80, same runs): N = 64 1.40e8 (1.37e8–1.41e8),
-// 256 1.62e8 (1.61e8–1.63e8), 512 1.75e8 (1.74e8–1.76e8), where each step's fixed costs weigh;
-// 20000 1.68e8 (1.64e8–1.71e8), 200 000 1.47e8 (1.40e8–1.52e8: the pair loop and builds
+    {{0.50, 2.80e8}, {0.80, 1.95e8}, {0.82, 1.67e8}, {0.84, 9.47e7}, {0.86, 6.36e7}, {0.90, 5.07e7}}};
+// Rate at N relative to N = 2401 (bi φ = 0.80, same runs): N = 64 1.45e8 (1.34e8–1.46e8),
+// 256 1.71e8 (1.58e8–1.73e8), 512 1.88e8 (1.84e8–1.88e8), where each step's fixed costs weigh;
+// 20000 1.82e8 (1.80e8–1.82e8), 200 000 1.49e8 (1.46e8–1.51e8: the pair loop and builds
 // reading memory). Below 64 taken as at 64 (the box must hold three cells of the contact range).
-constexpr std::array<std::array<double, 2>, 6> by_N = {{{64, 1.40 / 1.83},
-                                                        {256, 1.62 / 1.83},
-                                                        {512, 1.75 / 1.83},
+constexpr std::array<std::array<double, 2>, 6> by_N = {{{64, 1.45 / 1.95},
+                                                        {256, 1.71 / 1.95},
+                                                        {512, 1.88 / 1.95},
                                                         {2401, 1.0},
-                                                        {20000, 1.68 / 1.83},
-                                                        {200000, 1.47 / 1.83}}};
+                                                        {20000, 1.82 / 1.95},
+                                                        {200000, 1.49 / 1.95}}};
 
 /// Piecewise-linear interpolation of log y in x (clamped), x increasing.
 template <std::size_t K>
