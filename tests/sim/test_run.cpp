@@ -115,6 +115,28 @@ TEST(Checkpoint, FallsBackToThePreviousWhenTheNewestIsUnreadable) {
   EXPECT_EQ(physics(resumed.summary).dump(), physics(whole.summary).dump());
 }
 
+// A newest checkpoint that reads as HDF5 but whose list names a particle beyond N (the pair
+// loop would read past the positions) is refused like a torn one: the run resumes from the
+// previous checkpoint and ends as the uninterrupted run does.
+TEST(Checkpoint, ANeighbourListNamingAParticleBeyondNFallsBackToThePrevious) {
+  const Parameters p = small_run();
+  WholeAndResumed t(p);
+  run_counted(p, t.ob, nullptr, 400);
+  run_counted(p, t.ob, nullptr, 800);
+  {
+    h5::Handle f(H5Fopen(t.ob.files.checkpoint.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
+    h5::Handle g = h5::open_group(f.id(), "list");
+    std::vector<std::int32_t> j = h5::read_ints(g.id(), "j");
+    ASSERT_FALSE(j.empty());
+    j.back() = 1 << 26;  // far beyond N: read unchecked, it would fault
+    h5::Handle d(H5Dopen2(g.id(), "j", H5P_DEFAULT), H5Dclose);
+    ASSERT_GE(H5Dwrite(d.id(), H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, j.data()), 0);
+  }
+  const RunOutcome resumed = run(p, t.ob);  // continues from step 400
+  ASSERT_EQ(resumed.status, RunStatus::done);
+  EXPECT_EQ(physics(resumed.summary).dump(), physics(t.whole.summary).dump());
+}
+
 TEST(Checkpoint, StopSignalInterruptsAndCheckpointsWithTheSignal) {
   const Parameters p = small_run();
   TempDir a;
