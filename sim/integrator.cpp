@@ -35,36 +35,45 @@ JAMFLOW_KICK_CLONES double kick_drift(State& s, double h_prev, double dt, int be
   double* __restrict uy = s.uy.data();
   double* __restrict xy = s.xy.data();
   double drift2 = 0;
+  // Each value is read once and kept in a local: GCC does not carry the restrict of local
+  // pointers across the stores in between, and reloaded vx, vy, ux, uy after storing them (a
+  // store-to-load wait per vector). The same operations in the same order: the same bits.
   // Two copies of the loop (the pending kick's branch outside): one pass over the arrays either way.
   if (h_prev != 0) {
 #pragma omp simd reduction(max : drift2)
     for (int k = begin; k < end; ++k) {
-      vx[k] += h_prev * fx[k];
-      vy[k] += h_prev * fy[k];
-      vx[k] += h * fx[k];
-      vy[k] += h * fy[k];
+      const double fxk = fx[k], fyk = fy[k], y = xy[2 * k + 1];
+      double vxk = vx[k] + h_prev * fxk, vyk = vy[k] + h_prev * fyk;
+      vxk += h * fxk;
+      vyk += h * fyk;
+      vx[k] = vxk;
+      vy[k] = vyk;
       fx[k] = 0;
       fy[k] = 0;
-      ux[k] += (vx[k] - g * xy[2 * k + 1]) * dt;
-      uy[k] += vy[k] * dt;
-      xy[2 * k] += vx[k] * dt;
-      xy[2 * k + 1] += vy[k] * dt;
-      drift2 = std::max(drift2, ux[k] * ux[k] + uy[k] * uy[k]);
+      const double uxk = ux[k] + (vxk - g * y) * dt, uyk = uy[k] + vyk * dt;
+      ux[k] = uxk;
+      uy[k] = uyk;
+      xy[2 * k] += vxk * dt;
+      xy[2 * k + 1] = y + vyk * dt;
+      drift2 = std::max(drift2, uxk * uxk + uyk * uyk);
     }
     return drift2;
   }
 #pragma omp simd reduction(max : drift2)
   for (int k = begin; k < end; ++k) {
-    vx[k] += h * fx[k];
-    vy[k] += h * fy[k];
+    const double fxk = fx[k], fyk = fy[k], y = xy[2 * k + 1];
+    const double vxk = vx[k] + h * fxk, vyk = vy[k] + h * fyk;
+    vx[k] = vxk;
+    vy[k] = vyk;
     fx[k] = 0;
     fy[k] = 0;
     // Non-affine displacement: the peculiar velocity v − γ̇ y e_x integrated since the build.
-    ux[k] += (vx[k] - g * xy[2 * k + 1]) * dt;
-    uy[k] += vy[k] * dt;
-    xy[2 * k] += vx[k] * dt;
-    xy[2 * k + 1] += vy[k] * dt;
-    drift2 = std::max(drift2, ux[k] * ux[k] + uy[k] * uy[k]);
+    const double uxk = ux[k] + (vxk - g * y) * dt, uyk = uy[k] + vyk * dt;
+    ux[k] = uxk;
+    uy[k] = uyk;
+    xy[2 * k] += vxk * dt;
+    xy[2 * k + 1] = y + vyk * dt;
+    drift2 = std::max(drift2, uxk * uxk + uyk * uyk);
   }
   return drift2;
 }
