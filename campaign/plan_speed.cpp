@@ -10,34 +10,36 @@
 namespace jamflow::campaign {
 namespace {
 
-// The engine of c649398 (README "Speed", "Engine of c649398": the list keeps byte offsets,
-// pass one tests two pairs at a time): bench_engine on one thread, the median of five runs of
-// every case of the bench, 2026-12-22 08:04–08:10 UTC. These are timed sheared steps
-// (--particle-steps 3e8, after strain 2) on that one machine, not whole runs: the preparation
-// before shear is outside them, as it is outside the plan's particle-steps (a whole run of
-// strain 1 + 2 at bi N = 2401 runs at ~0.96× the step rate since the FIRE preparation of
-// revision 6).
-// N = 2401: mono φ = 0.50 2.80e8 (2.78e8–2.82e8), bi φ = 0.80 1.95e8 (1.86e8–1.96e8),
-// φ = 0.82 1.67e8 (1.62e8–1.67e8), φ = 0.84 9.47e7 (9.32e7–9.53e7), φ = 0.86 6.36e7
-// (6.32e7–6.43e7), above jamming φ = 0.90 5.07e7 (5.01e7–5.12e7; bench case bi2401x, a list
+// The engine of edf13af (README "Speed", "Engine of c649398 and edf13af": the list keeps byte
+// offsets, pass one tests two pairs at a time, the drift reads each value once): bench_engine
+// on one thread, the median of five runs of every case of the bench, 2026-12-22 08:49–08:54
+// UTC. These are timed sheared steps (--particle-steps 3e8, after strain 2) on that one
+// machine, not whole runs: the preparation before shear is outside them, as it is outside the
+// plan's particle-steps (a whole run of strain 1 + 2 at bi N = 2401 runs at ~0.96× the step
+// rate since the FIRE preparation of revision 6).
+// N = 2401: mono φ = 0.50 3.28e8 (3.27e8–3.31e8), bi φ = 0.80 2.19e8 (2.15e8–2.21e8),
+// φ = 0.82 1.80e8 (1.79e8–1.89e8), φ = 0.84 1.01e8 (9.91e7–1.03e8), φ = 0.86 6.68e7
+// (6.54e7–6.72e7), above jamming φ = 0.90 5.24e7 (5.21e7–5.29e7; bench case bi2401x, a list
 // build every 25 steps); contacts per particle Z 0.04, 0.21, 0.52, 2.06, 3.62, 4.54. The
 // dispersity matters through φ alone here: what costs is the contacts per particle.
-// (Before: 35df121's and 6b3beaa's, 2026-12-22: 2.77e8, 1.83e8, 1.48e8, 8.97e7, 6.03e7, 4.77e7,
-// and 0.77, 0.89, 0.96, 0.92, 0.80 of the N = 2401 rate at N = 64, 256, 512, 20000, 200 000;
-// 2f3acb6's, 2026-12-21: 2.34e8, 1.72e8, 1.45e8, 8.67e7, 5.82e7, 4.69e7, and 0.83, 0.95, 0.97,
-// 0.92, 0.81; c5ca259's with 637b6c4's near jamming, 2026-12-12/13; before that 78fedba's.)
+// (Before: c649398's, 08:04–08:10 UTC: 2.80e8, 1.95e8, 1.67e8, 9.47e7, 6.36e7, 5.07e7, and 0.74,
+// 0.88, 0.96, 0.93, 0.76 in N; 35df121's and 6b3beaa's, 2026-12-22: 2.77e8, 1.83e8, 1.48e8,
+// 8.97e7, 6.03e7, 4.77e7, and 0.77, 0.89, 0.96, 0.92, 0.80; 2f3acb6's, 2026-12-21: 2.34e8, 1.72e8,
+// 1.45e8, 8.67e7, 5.82e7, 4.69e7, and 0.83, 0.95, 0.97, 0.92, 0.81; c5ca259's with 637b6c4's near
+// jamming, 2026-12-12/13; before that 78fedba's.)
 constexpr std::array<std::array<double, 2>, 6> by_phi = {
-    {{0.50, 2.80e8}, {0.80, 1.95e8}, {0.82, 1.67e8}, {0.84, 9.47e7}, {0.86, 6.36e7}, {0.90, 5.07e7}}};
-// Rate at N relative to N = 2401 (bi φ = 0.80, same runs): N = 64 1.45e8 (1.34e8–1.46e8),
-// 256 1.71e8 (1.58e8–1.73e8), 512 1.88e8 (1.84e8–1.88e8), where each step's fixed costs weigh;
-// 20000 1.82e8 (1.80e8–1.82e8), 200 000 1.49e8 (1.46e8–1.51e8: the pair loop and builds
-// reading memory). Below 64 taken as at 64 (the box must hold three cells of the contact range).
-constexpr std::array<std::array<double, 2>, 6> by_N = {{{64, 1.45 / 1.95},
-                                                        {256, 1.71 / 1.95},
-                                                        {512, 1.88 / 1.95},
+    {{0.50, 3.28e8}, {0.80, 2.19e8}, {0.82, 1.80e8}, {0.84, 1.01e8}, {0.86, 6.68e7}, {0.90, 5.24e7}}};
+// Rate at N relative to N = 2401 (bi φ = 0.80, same runs): N = 64 1.70e8 (1.70e8–1.71e8),
+// 256 2.03e8 (2.01e8–2.04e8), 512 2.10e8 (2.02e8–2.14e8), where each step's fixed costs weigh;
+// 20000 2.02e8 (2.02e8–2.03e8), 200 000 1.75e8 (1.21e8–1.84e8, the low one a slow moment of the
+// host: the pair loop and builds reading memory). Below 64 taken as at 64 (the box must hold
+// three cells of the contact range).
+constexpr std::array<std::array<double, 2>, 6> by_N = {{{64, 1.70 / 2.19},
+                                                        {256, 2.03 / 2.19},
+                                                        {512, 2.10 / 2.19},
                                                         {2401, 1.0},
-                                                        {20000, 1.82 / 1.95},
-                                                        {200000, 1.49 / 1.95}}};
+                                                        {20000, 2.02 / 2.19},
+                                                        {200000, 1.75 / 2.19}}};
 
 /// Piecewise-linear interpolation of log y in x (clamped), x increasing.
 template <std::size_t K>

@@ -16,26 +16,26 @@ using namespace jamflow::campaign;
 using namespace jamflow::testing;
 
 TEST(PlanSpeed, TableAtItsPointsBetweenAndBeyond) {
-  // c649398, one thread, the median of five runs: README "Speed", "Engine of c649398".
-  EXPECT_DOUBLE_EQ(table_speed(0.50, 2401), 2.80e8);
-  EXPECT_DOUBLE_EQ(table_speed(0.80, 2401), 1.95e8);
-  EXPECT_DOUBLE_EQ(table_speed(0.82, 2401), 1.67e8);
-  EXPECT_DOUBLE_EQ(table_speed(0.84, 2401), 9.47e7);
-  EXPECT_DOUBLE_EQ(table_speed(0.86, 2401), 6.36e7);
-  EXPECT_DOUBLE_EQ(table_speed(0.90, 2401), 5.07e7);
-  EXPECT_NEAR(table_speed(0.88, 2401), std::sqrt(6.36e7 * 5.07e7), 1e-6 * 5e7);
-  EXPECT_NEAR(table_speed(0.83, 2401), std::sqrt(1.67e8 * 9.47e7), 1e-6 * 1e8);  // log-linear in φ
-  EXPECT_NEAR(table_speed(0.65, 2401), std::sqrt(2.80e8 * 1.95e8), 1e-6 * 2e8);
-  EXPECT_NEAR(table_speed(0.80, 20000), 1.82e8, 1e-6 * 1.7e8);
-  EXPECT_NEAR(table_speed(0.80, 200000), 1.49e8, 1e-6 * 1.49e8);
-  EXPECT_NEAR(table_speed(0.84, 20000), 9.47e7 * 1.82 / 1.95, 1e-6 * 7e7);  // φ and N factorise
-  EXPECT_NEAR(table_speed(0.80, std::sqrt(2401.0 * 20000)), std::sqrt(1.95e8 * 1.82e8), 1e-6 * 1.5e8);  // log-log in N
-  EXPECT_DOUBLE_EQ(table_speed(0.30, 2401), 2.80e8);  // clamped at the ends
-  EXPECT_DOUBLE_EQ(table_speed(0.95, 2401), 5.07e7);
-  EXPECT_NEAR(table_speed(0.80, 64), 1.45e8, 1e-6 * 1.4e8);  // small boxes: the step's fixed costs
-  EXPECT_NEAR(table_speed(0.80, 128), std::sqrt(1.45e8 * 1.71e8), 1e-6 * 1.5e8);
+  // edf13af, one thread, the median of five runs: README "Speed", "Engine of c649398 and edf13af".
+  EXPECT_DOUBLE_EQ(table_speed(0.50, 2401), 3.28e8);
+  EXPECT_DOUBLE_EQ(table_speed(0.80, 2401), 2.19e8);
+  EXPECT_DOUBLE_EQ(table_speed(0.82, 2401), 1.80e8);
+  EXPECT_DOUBLE_EQ(table_speed(0.84, 2401), 1.01e8);
+  EXPECT_DOUBLE_EQ(table_speed(0.86, 2401), 6.68e7);
+  EXPECT_DOUBLE_EQ(table_speed(0.90, 2401), 5.24e7);
+  EXPECT_NEAR(table_speed(0.88, 2401), std::sqrt(6.68e7 * 5.24e7), 1e-6 * 5e7);
+  EXPECT_NEAR(table_speed(0.83, 2401), std::sqrt(1.80e8 * 1.01e8), 1e-6 * 1e8);  // log-linear in φ
+  EXPECT_NEAR(table_speed(0.65, 2401), std::sqrt(3.28e8 * 2.19e8), 1e-6 * 2e8);
+  EXPECT_NEAR(table_speed(0.80, 20000), 2.02e8, 1e-6 * 1.7e8);
+  EXPECT_NEAR(table_speed(0.80, 200000), 1.75e8, 1e-6 * 1.75e8);
+  EXPECT_NEAR(table_speed(0.84, 20000), 1.01e8 * 2.02 / 2.19, 1e-6 * 7e7);  // φ and N factorise
+  EXPECT_NEAR(table_speed(0.80, std::sqrt(2401.0 * 20000)), std::sqrt(2.19e8 * 2.02e8), 1e-6 * 1.5e8);  // log-log in N
+  EXPECT_DOUBLE_EQ(table_speed(0.30, 2401), 3.28e8);  // clamped at the ends
+  EXPECT_DOUBLE_EQ(table_speed(0.95, 2401), 5.24e7);
+  EXPECT_NEAR(table_speed(0.80, 64), 1.70e8, 1e-6 * 1.4e8);  // small boxes: the step's fixed costs
+  EXPECT_NEAR(table_speed(0.80, 128), std::sqrt(1.70e8 * 2.03e8), 1e-6 * 1.5e8);
   EXPECT_NEAR(table_speed(0.80, 16), table_speed(0.80, 64), 1e-6 * 1.4e8);
-  EXPECT_NEAR(table_speed(0.80, 1e6), 1.49e8, 1e-6 * 1.49e8);
+  EXPECT_NEAR(table_speed(0.80, 1e6), 1.75e8, 1e-6 * 1.75e8);
   EXPECT_NE(SpeedModel{}.source().find("assumed"), std::string::npos);
 }
 
@@ -43,12 +43,12 @@ TEST(PlanSpeed, TableAtItsPointsBetweenAndBeyond) {
 // new run takes the ratio of the done runs of its nearest φ (the median over them).
 TEST(PlanSpeed, DoneRunsScaleTheTableAtTheNearestPhi) {
   SpeedModel m;
-  m.samples = {{0.80, 2401, 2 * 1.95e8}, {0.80, 20000, 2 * 1.82e8}, {0.80, 2401, 9e9},  // an outlier: the median ignores it
-               {0.84, 2401, 0.5 * 9.47e7}};
-  EXPECT_NEAR(m.speed(0.80, 2401), 2 * 1.95e8, 1);
+  m.samples = {{0.80, 2401, 2 * 2.19e8}, {0.80, 20000, 2 * 2.02e8}, {0.80, 2401, 9e9},  // an outlier: the median ignores it
+               {0.84, 2401, 0.5 * 1.01e8}};
+  EXPECT_NEAR(m.speed(0.80, 2401), 2 * 2.19e8, 1);
   EXPECT_NEAR(m.speed(0.81, 8000), 2 * table_speed(0.81, 8000), 1);
   EXPECT_NEAR(m.speed(0.84, 8000), 0.5 * table_speed(0.84, 8000), 1);
-  EXPECT_NEAR(m.speed(0.90, 2401), 0.5 * 5.07e7, 1);
+  EXPECT_NEAR(m.speed(0.90, 2401), 0.5 * 5.24e7, 1);
   EXPECT_NE(m.source().find("measured"), std::string::npos);
   EXPECT_NE(m.source().find("4 done run(s)"), std::string::npos);
 }
