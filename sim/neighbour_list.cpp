@@ -7,6 +7,12 @@
 
 #include "sim/lees_edwards_box.hpp"
 
+#ifdef JAMFLOW_AVX_CLONES
+#define SCAN_CLONES [[gnu::target_clones("avx", "default")]]
+#else
+#define SCAN_CLONES
+#endif
+
 namespace jamflow::sim {
 namespace {
 
@@ -164,7 +170,10 @@ struct PairSink {
 
 /// Phase 6 (particles [a0, a1), any thread): the pairs (a, b > a) of particles a in [a0, a1),
 /// those seeing b itself and those seeing an image kept apart, in the order of a.
-void scan_pairs(const State& s, const BuildScratch& b, int a0, int a1, BuildScratch::Part& out) {
+/// An AVX clone where the CPU has it: baseline x86-64 has no SSE4.1 roundsd, so each of the
+/// scan's std::floor calls (two per stencil row) was a dozen instructions. No FMA in the clone:
+/// the same IEEE operations, so the same list on every machine.
+SCAN_CLONES void scan_pairs(const State& s, const BuildScratch& b, int a0, int a1, BuildScratch::Part& out) {
   const double L = s.L, inv_L = 1.0 / L, skin = s.list.skin;
   out.i.clear(), out.j.clear(), out.bi.clear(), out.bj.clear(), out.bcode.clear();
   // b seen through the image s_y boxes up and s_x boxes right: the pair vector in the order of
