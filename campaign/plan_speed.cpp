@@ -17,7 +17,9 @@ namespace {
 // machine, not whole runs: the preparation before shear is outside them, as it is outside the
 // plan's particle-steps (a whole run of strain 1 + 2 at bi N = 2401 runs at ~0.96× the step
 // rate since the FIRE preparation of revision 6).
-// N = 2401: mono φ = 0.50 3.28e8 (3.27e8–3.31e8), bi φ = 0.80 2.19e8 (2.15e8–2.21e8),
+// N = 2401: mono φ = 0.50 3.45e8 (2.58e8–3.47e8: f66e63b, whose pair scan's AVX clone sped up
+// the list builds a dilute run does every 47 steps, five runs at 09:05 UTC, one in a slow moment of
+// the host; bi φ = 0.80 2.16e8 in the same runs; edf13af gave 3.28e8, 3.27e8–3.31e8), bi φ = 0.80 2.19e8 (2.15e8–2.21e8),
 // φ = 0.82 1.80e8 (1.79e8–1.89e8), φ = 0.84 1.01e8 (9.91e7–1.03e8), φ = 0.86 6.68e7
 // (6.54e7–6.72e7), above jamming φ = 0.90 5.24e7 (5.21e7–5.29e7; bench case bi2401x, a list
 // build every 25 steps); contacts per particle Z 0.04, 0.21, 0.52, 2.06, 3.62, 4.54. The
@@ -28,7 +30,7 @@ namespace {
 // 1.45e8, 8.67e7, 5.82e7, 4.69e7, and 0.83, 0.95, 0.97, 0.92, 0.81; c5ca259's with 637b6c4's near
 // jamming, 2026-12-12/13; before that 78fedba's.)
 constexpr std::array<std::array<double, 2>, 6> by_phi = {
-    {{0.50, 3.28e8}, {0.80, 2.19e8}, {0.82, 1.80e8}, {0.84, 1.01e8}, {0.86, 6.68e7}, {0.90, 5.24e7}}};
+    {{0.50, 3.45e8}, {0.80, 2.19e8}, {0.82, 1.80e8}, {0.84, 1.01e8}, {0.86, 6.68e7}, {0.90, 5.24e7}}};
 // Rate at N relative to N = 2401 (bi φ = 0.80, same runs): N = 64 1.70e8 (1.70e8–1.71e8),
 // 256 2.03e8 (2.01e8–2.04e8), 512 2.10e8 (2.02e8–2.14e8), where each step's fixed costs weigh;
 // 20000 2.02e8 (2.02e8–2.03e8), 200 000 1.75e8 (1.21e8–1.84e8, the low one a slow moment of the

@@ -17,7 +17,7 @@ using namespace jamflow::testing;
 
 TEST(PlanSpeed, TableAtItsPointsBetweenAndBeyond) {
   // edf13af, one thread, the median of five runs: README "Speed", "Engine of c649398 and edf13af".
-  EXPECT_DOUBLE_EQ(table_speed(0.50, 2401), 3.28e8);
+  EXPECT_DOUBLE_EQ(table_speed(0.50, 2401), 3.45e8);
   EXPECT_DOUBLE_EQ(table_speed(0.80, 2401), 2.19e8);
   EXPECT_DOUBLE_EQ(table_speed(0.82, 2401), 1.80e8);
   EXPECT_DOUBLE_EQ(table_speed(0.84, 2401), 1.01e8);
@@ -25,12 +25,12 @@ TEST(PlanSpeed, TableAtItsPointsBetweenAndBeyond) {
   EXPECT_DOUBLE_EQ(table_speed(0.90, 2401), 5.24e7);
   EXPECT_NEAR(table_speed(0.88, 2401), std::sqrt(6.68e7 * 5.24e7), 1e-6 * 5e7);
   EXPECT_NEAR(table_speed(0.83, 2401), std::sqrt(1.80e8 * 1.01e8), 1e-6 * 1e8);  // log-linear in φ
-  EXPECT_NEAR(table_speed(0.65, 2401), std::sqrt(3.28e8 * 2.19e8), 1e-6 * 2e8);
+  EXPECT_NEAR(table_speed(0.65, 2401), std::sqrt(3.45e8 * 2.19e8), 1e-6 * 2e8);
   EXPECT_NEAR(table_speed(0.80, 20000), 2.02e8, 1e-6 * 1.7e8);
   EXPECT_NEAR(table_speed(0.80, 200000), 1.75e8, 1e-6 * 1.75e8);
   EXPECT_NEAR(table_speed(0.84, 20000), 1.01e8 * 2.02 / 2.19, 1e-6 * 7e7);  // φ and N factorise
   EXPECT_NEAR(table_speed(0.80, std::sqrt(2401.0 * 20000)), std::sqrt(2.19e8 * 2.02e8), 1e-6 * 1.5e8);  // log-log in N
-  EXPECT_DOUBLE_EQ(table_speed(0.30, 2401), 3.28e8);  // clamped at the ends
+  EXPECT_DOUBLE_EQ(table_speed(0.30, 2401), 3.45e8);  // clamped at the ends
   EXPECT_DOUBLE_EQ(table_speed(0.95, 2401), 5.24e7);
   EXPECT_NEAR(table_speed(0.80, 64), 1.70e8, 1e-6 * 1.4e8);  // small boxes: the step's fixed costs
   EXPECT_NEAR(table_speed(0.80, 128), std::sqrt(1.70e8 * 2.03e8), 1e-6 * 1.5e8);
