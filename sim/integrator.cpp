@@ -19,6 +19,28 @@
 namespace jamflow::sim {
 namespace {
 
+/// Particle k's drift after its kick: the kicked velocity stored, the used forces zeroed, the
+/// non-affine displacement (the peculiar velocity v − γ̇ y e_x integrated since the build) and
+/// the position advanced; returns |u|². Every value is read once and kept in a local (y is
+/// the position before the drift): GCC does not carry the restrict of the arrays across the
+/// stores in between, and reloaded vx, vy, ux, uy after storing them (a store-to-load wait per
+/// vector, 23 % of bi N = 2401's time). Always inlined into kick_drift's vectorised loops.
+[[gnu::always_inline]] inline double drift_one(int k, double vxk, double vyk, double y, double g, double dt,
+                                               double* __restrict vx, double* __restrict vy, double* __restrict fx,
+                                               double* __restrict fy, double* __restrict ux, double* __restrict uy,
+                                               double* __restrict xy) {
+  vx[k] = vxk;
+  vy[k] = vyk;
+  fx[k] = 0;
+  fy[k] = 0;
+  const double uxk = ux[k] + (vxk - g * y) * dt, uyk = uy[k] + vyk * dt;
+  ux[k] = uxk;
+  uy[k] = uyk;
+  xy[2 * k] += vxk * dt;
+  xy[2 * k + 1] = y + vyk * dt;
+  return uxk * uxk + uyk * uyk;
+}
+
 /// Half kick and drift of particles [begin, end), after the last step's pending half kick
 /// with h_prev when h_prev != 0 (two adds, as two separate kicks do: the same bits). Returns
 /// the largest squared non-affine displacement since the build. Also zeroes the forces just
@@ -35,45 +57,23 @@ JAMFLOW_KICK_CLONES double kick_drift(State& s, double h_prev, double dt, int be
   double* __restrict uy = s.uy.data();
   double* __restrict xy = s.xy.data();
   double drift2 = 0;
-  // Each value is read once and kept in a local: GCC does not carry the restrict of local
-  // pointers across the stores in between, and reloaded vx, vy, ux, uy after storing them (a
-  // store-to-load wait per vector). The same operations in the same order: the same bits.
   // Two copies of the loop (the pending kick's branch outside): one pass over the arrays either way.
   if (h_prev != 0) {
 #pragma omp simd reduction(max : drift2)
     for (int k = begin; k < end; ++k) {
-      const double fxk = fx[k], fyk = fy[k], y = xy[2 * k + 1];
+      const double fxk = fx[k], fyk = fy[k];
       double vxk = vx[k] + h_prev * fxk, vyk = vy[k] + h_prev * fyk;
       vxk += h * fxk;
       vyk += h * fyk;
-      vx[k] = vxk;
-      vy[k] = vyk;
-      fx[k] = 0;
-      fy[k] = 0;
-      const double uxk = ux[k] + (vxk - g * y) * dt, uyk = uy[k] + vyk * dt;
-      ux[k] = uxk;
-      uy[k] = uyk;
-      xy[2 * k] += vxk * dt;
-      xy[2 * k + 1] = y + vyk * dt;
-      drift2 = std::max(drift2, uxk * uxk + uyk * uyk);
+      drift2 = std::max(drift2, drift_one(k, vxk, vyk, xy[2 * k + 1], g, dt, vx, vy, fx, fy, ux, uy, xy));
     }
     return drift2;
   }
 #pragma omp simd reduction(max : drift2)
   for (int k = begin; k < end; ++k) {
-    const double fxk = fx[k], fyk = fy[k], y = xy[2 * k + 1];
+    const double fxk = fx[k], fyk = fy[k];
     const double vxk = vx[k] + h * fxk, vyk = vy[k] + h * fyk;
-    vx[k] = vxk;
-    vy[k] = vyk;
-    fx[k] = 0;
-    fy[k] = 0;
-    // Non-affine displacement: the peculiar velocity v − γ̇ y e_x integrated since the build.
-    const double uxk = ux[k] + (vxk - g * y) * dt, uyk = uy[k] + vyk * dt;
-    ux[k] = uxk;
-    uy[k] = uyk;
-    xy[2 * k] += vxk * dt;
-    xy[2 * k + 1] = y + vyk * dt;
-    drift2 = std::max(drift2, uxk * uxk + uyk * uyk);
+    drift2 = std::max(drift2, drift_one(k, vxk, vyk, xy[2 * k + 1], g, dt, vx, vy, fx, fy, ux, uy, xy));
   }
   return drift2;
 }
