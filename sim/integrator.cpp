@@ -4,17 +4,11 @@
 #include <utility>
 #include <vector>
 
+#include "sim/avx_clones.hpp"
 #include "sim/failure_check.hpp"
 #include "sim/lees_edwards_box.hpp"
 #include "sim/neighbour_list.hpp"
 #include "sim/step_team.hpp"
-
-// AVX clones of the kick loops on x86-64 (no FMA: the same bits as the baseline clone).
-#ifdef JAMFLOW_AVX_CLONES
-#define JAMFLOW_KICK_CLONES [[gnu::target_clones("avx", "default")]]
-#else
-#define JAMFLOW_KICK_CLONES
-#endif
 
 namespace jamflow::sim {
 namespace {
@@ -47,7 +41,7 @@ namespace {
 /// used (the pair loop adds into them: no separate memset pass). Vectorised: __restrict plus an explicit simd max reduction;
 /// an AVX clone where the CPU has it (no FMA: the same IEEE operations, so the same bits on
 /// every machine).
-JAMFLOW_KICK_CLONES double kick_drift(State& s, double h_prev, double dt, int begin, int end) {
+JAMFLOW_AVX_CLONE double kick_drift(State& s, double h_prev, double dt, int begin, int end) {
   const double h = 0.5 * dt, g = s.gamma_dot;
   double* __restrict vx = s.vx.data();
   double* __restrict vy = s.vy.data();
@@ -79,7 +73,7 @@ JAMFLOW_KICK_CLONES double kick_drift(State& s, double h_prev, double dt, int be
 }
 
 /// Second half kick (h = Δt/2) of particles [begin, end).
-JAMFLOW_KICK_CLONES void end_kick(State& s, double h, int begin, int end) {
+JAMFLOW_AVX_CLONE void end_kick(State& s, double h, int begin, int end) {
   double* __restrict vx = s.vx.data();
   double* __restrict vy = s.vy.data();
   const double* __restrict fx = s.fx.data();

@@ -5,13 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/avx_clones.hpp"
 #include "sim/lees_edwards_box.hpp"
-
-#ifdef JAMFLOW_AVX_CLONES
-#define SCAN_CLONES [[gnu::target_clones("avx", "default")]]
-#else
-#define SCAN_CLONES
-#endif
 
 namespace jamflow::sim {
 namespace {
@@ -71,13 +66,9 @@ void collect_old_contacts(const State& s, BuildScratch& b, int c, int chunks, st
   const NeighbourList& list = s.list;
   BuildScratch::Part& part = b.parts[c];
   part.touching_i.clear(), part.touching_j.clear();
-  const auto& first = list.xy_byte_i;
   for (const auto& [begin, end] : {std::pair{std::size_t{0}, list.interior}, std::pair{list.interior, list.size()}}) {
-    auto first_at_least = [&, begin = begin, end = end](std::int32_t p) {
-      return static_cast<std::size_t>(
-          std::lower_bound(first.begin() + begin, first.begin() + end, NeighbourList::xy_byte(p)) - first.begin());
-    };
-    const std::size_t k0 = c == 0 ? begin : first_at_least(p0), k1 = c + 1 == chunks ? end : first_at_least(p1);
+    const std::size_t k0 = c == 0 ? begin : list.first_pair_from(begin, end, p0),
+                      k1 = c + 1 == chunks ? end : list.first_pair_from(begin, end, p1);
     for (std::size_t k = k0; k < k1; ++k)
       if (list.touching(k)) part.touching_i.push_back(list.i(k)), part.touching_j.push_back(list.j(k));
   }
@@ -171,9 +162,8 @@ struct PairSink {
 /// Phase 6 (particles [a0, a1), any thread): the pairs (a, b > a) of particles a in [a0, a1),
 /// those seeing b itself and those seeing an image kept apart, in the order of a.
 /// An AVX clone where the CPU has it: baseline x86-64 has no SSE4.1 roundsd, so each of the
-/// scan's std::floor calls (two per stencil row) was a dozen instructions. No FMA in the clone:
-/// the same IEEE operations, so the same list on every machine.
-SCAN_CLONES void scan_pairs(const State& s, const BuildScratch& b, int a0, int a1, BuildScratch::Part& out) {
+/// scan's std::floor calls (two per stencil row) was a dozen instructions.
+JAMFLOW_AVX_CLONE void scan_pairs(const State& s, const BuildScratch& b, int a0, int a1, BuildScratch::Part& out) {
   const double L = s.L, inv_L = 1.0 / L, skin = s.list.skin;
   out.i.clear(), out.j.clear(), out.bi.clear(), out.bj.clear(), out.bcode.clear();
   // b seen through the image s_y boxes up and s_x boxes right: the pair vector in the order of

@@ -63,10 +63,7 @@ void assign_thread_pairs(State& s, int threads) {
   // The interior segment is sorted by i (builds scan i in order), and j > i there.
   list.own.resize(threads + 1);
   for (int t = 0; t <= threads; ++t) {
-    const std::int32_t lo = particles_begin(s.N, t, threads);
-    const auto& first = list.xy_byte_i;
-    list.own[t] = static_cast<std::size_t>(
-        std::lower_bound(first.begin(), first.begin() + interior, NeighbourList::xy_byte(lo)) - first.begin());
+    list.own[t] = list.first_pair_from(0, interior, particles_begin(s.N, t, threads));
   }
   list.incoming.assign(list.own.begin(), list.own.end() - 1);
   // The thread of each pair's j, where it is a later one than i's: that thread must start there.

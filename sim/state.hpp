@@ -3,6 +3,7 @@
 // Lees–Edwards box and the neighbour list. Everything that determines future bits lives here
 // or in the Sampler, so a checkpoint of both continues a run bit-exactly.
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -21,6 +22,12 @@ struct NeighbourList {
   std::int32_t i(std::size_t k) const { return static_cast<std::int32_t>(xy_byte_i[k] >> 4); }
   std::int32_t j(std::size_t k) const { return static_cast<std::int32_t>(xy_byte_j[k] >> 4); }
   static std::uint32_t xy_byte(std::int32_t p) { return static_cast<std::uint32_t>(p) << 4; }
+  /// The first pair of [begin, end) whose i is p or later (each segment, interior and image, is
+  /// sorted by i, as builds leave it).
+  std::size_t first_pair_from(std::size_t begin, std::size_t end, std::int32_t p) const {
+    return static_cast<std::size_t>(
+        std::lower_bound(xy_byte_i.begin() + begin, xy_byte_i.begin() + end, xy_byte(p)) - xy_byte_i.begin());
+  }
   /// Pair k overlapped at the last tracked force evaluation exactly when in_contact[k] ==
   /// contact_stamp: each tracked evaluation takes the next stamp and writes it only for the
   /// pairs in contact, so the ~93 % of pairs not touching cost no store (touching()).
