@@ -1,14 +1,12 @@
 #include "sim/step_team.hpp"
 
 #include <omp.h>
-#include <sched.h>
 #include <strings.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <exception>
 #include <memory>
-#include <thread>
 
 namespace jamflow::sim {
 namespace {
@@ -23,11 +21,12 @@ inline void cpu_relax() {
 #endif
 }
 
-int available_cpus() {
-  cpu_set_t set;
-  if (sched_getaffinity(0, sizeof set, &set) == 0) return CPU_COUNT(&set);
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
+/// CPUs the process may use: OpenMP's count (libgomp takes it from the process's mask at start
+/// and, with places, keeps it), not the calling thread's mask, which is one CPU once
+/// OMP_PROC_BIND or GOMP_CPU_AFFINITY has bound the thread: that made a bound team of two
+/// sleep at every barrier (N = 20000, 2 threads bound to CPUs 0 and 1: 3.0e8 particle-steps/s
+/// against 3.4e8 unbound, side by side; now 3.4e8 either way).
+int available_cpus() { return std::max(1, omp_get_num_procs()); }
 
 /// How long a wait spins before it sleeps. As libgomp: OMP_WAIT_POLICY=passive sleeps at
 /// once (the local executor sets it when concurrent runs would put more threads than cores

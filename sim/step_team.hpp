@@ -61,6 +61,8 @@ class StepTeam {
   StepTeam& operator=(const StepTeam&) = delete;
 
   int size() const { return size_; }
+  /// Whether its waits spin before they sleep (the wait policy and CPU count, spin_budget).
+  bool spins() const { return spin_.count() > 0; }
 
   /// body(TeamMember&) on every member (the calling thread, the leader, is member 0);
   /// returns when every member has finished. The body must not throw (as in an OpenMP region).

@@ -2,7 +2,7 @@
 # One GoogleTest executable per call, its cases registered one by one with CTest.
 # Labels: the library's name, plus "stress" / "long" for the stability suite and long runs.
 function(jamflow_test name)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT;ENVIRONMENT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
@@ -19,8 +19,12 @@ function(jamflow_test name)
   # generated script as bare words, so a list ("stress;long") kept only its first label.
   # The generated script defines ${name}_TESTS; this include runs after it.
   set(labels_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+  set(environment "")
+  if(T_ENVIRONMENT)  # (one variable; set here for the same reason as the labels)
+    set(environment " ENVIRONMENT \"${T_ENVIRONMENT}\"")
+  endif()
   file(WRITE "${labels_file}"
-    "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\nendif()\n")
+    "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${T_LABELS}\"${environment})\nendif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_file}")
 endfunction()
 

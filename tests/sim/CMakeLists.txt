@@ -28,3 +28,5 @@ jamflow_test(test_sim_adaptive_stop SOURCES test_adaptive_stop.cpp LIBS jamflow_
 jamflow_test(test_sim_particle_array SOURCES test_particle_array.cpp LIBS jamflow_sim GSL::gsl LABELS sim)
 # The run's thread team: barrier ordering, the ordered loop, sleeping waits, exceptions, solo teams.
 jamflow_test(test_sim_step_team SOURCES test_step_team.cpp LIBS jamflow_sim OpenMP::OpenMP_CXX LABELS sim)
+jamflow_test(test_sim_bound_team SOURCES test_bound_team.cpp LIBS jamflow_sim OpenMP::OpenMP_CXX LABELS sim
+  ENVIRONMENT "GOMP_CPU_AFFINITY=0,1")
