@@ -149,6 +149,7 @@ std::size_t state_bytes(const State& s) {
 /// --skin (the engine's default 0.2 unless given): the Verlet skin of every case.
 double skin = 0.2;
 double pre_strain = 2.0;  // strain sheared before the clock starts
+bool equal_stripes = false;  // --equal-split: threads keep N/T particles each (no balancing)
 
 Parameters params(const Case& c, int threads) {
   return parameters_from_json({{"N", c.N}, {"phi", c.phi}, {"e", c.e}, {"dispersity", c.dispersity},
@@ -164,6 +165,7 @@ struct Row {
   const Derived d = derive(p);
   const SpringDashpot law{d.zeta};
   s.threads = p.threads;
+  s.balance_threads = !equal_stripes;
   Sampler sampler(MeasureFlags::from(p.measure));
   const long long builds0 = s.list.builds;
   double Zsum = 0;
@@ -188,6 +190,11 @@ struct Row {
     }
   });
   complete_kick(s);
+  if (p.threads > 1 && s.list.split.size() == static_cast<std::size_t>(p.threads) + 1) {
+    std::fprintf(stderr, "particles per thread at the end (%s):", equal_stripes ? "equal split" : "balanced");
+    for (int t = 0; t < p.threads; ++t) std::fprintf(stderr, " %d", s.list.split[t + 1] - s.list.split[t]);
+    std::fprintf(stderr, "\n");
+  }
   const double cpu = cpu_seconds() - c0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   const double ps = static_cast<double>(steps) * s.N;
@@ -246,8 +253,9 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[a], "--whole-run")) whole = true;
     else if (!std::strcmp(argv[a], "--skin") && more) skin = std::atof(argv[++a]);
     else if (!std::strcmp(argv[a], "--pre-strain") && more) pre_strain = std::atof(argv[++a]);
+    else if (!std::strcmp(argv[a], "--equal-split")) equal_stripes = true;
     else {
-      std::fprintf(stderr, "usage: bench_engine [--case NAME]... [--threads 1,2] [--particle-steps 4e8] [--write-lammps FILE] [--whole-run] [--skin 0.2] [--pre-strain 2]\n"
+      std::fprintf(stderr, "usage: bench_engine [--case NAME]... [--threads 1,2] [--particle-steps 4e8] [--write-lammps FILE] [--whole-run] [--skin 0.2] [--pre-strain 2] [--equal-split]\n"
                            "cases: bi64 bi256 bi512 bi2401 bi2401m bi2401d bi2401j bi2401x mono2401 bi20000 bi200000\n");
       return 2;
     }

@@ -5,6 +5,7 @@ add_library(jamflow_sim
   neighbour_list.cpp
   pair_forces.cpp
   step_team.cpp
+  thread_split.cpp
   integrator.cpp
   preparation.cpp
   overlap_removal.cpp

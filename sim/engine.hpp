@@ -99,7 +99,12 @@ Derived derive(const Parameters& p);
 /// serial order (pair_forces_owned): a run on T > 1 threads now follows the one-thread
 /// trajectory bit for bit (its virial sums equal to round-off), where before its force sums
 /// were cut into per-thread chunks; one-thread runs keep revision 6's bits.
-inline constexpr int engine_revision = 7;
+/// Revision 8: the virial is summed per 64-particle segment of each pair's i, the segments
+/// folded in order (thread_split.hpp), on one thread as on many: every thread count now gives
+/// the same bits, the virial's included, and the threads' split of the particles is free to
+/// follow their measured speed (no bit depends on it). The stress means change in their last
+/// bits; kinetic observables do not.
+inline constexpr int engine_revision = 8;
 
 /// Engine version recorded in every run (outside the run's hash); a different value marks a
 /// run "stale". It names the revision, not the git commit, so unrelated commits keep runs.

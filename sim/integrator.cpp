@@ -9,6 +9,7 @@
 #include "sim/lees_edwards_box.hpp"
 #include "sim/neighbour_list.hpp"
 #include "sim/step_team.hpp"
+#include "sim/thread_split.hpp"
 
 namespace jamflow::sim {
 namespace {
@@ -124,13 +125,60 @@ struct alignas(128) ThreadSlot {
   double drift2 = 0;
   PairSums part;
   std::uint64_t carry = 0;
+  /// Ticks of work (kicks, drift, pairs; no waits) of the step under way, and of the last
+  /// `recent` steps since the split was last balanced (a ring; `steps` counts them all).
+  static constexpr int recent = 128;
+  std::uint64_t busy = 0;
+  long long steps = 0;
+  std::uint64_t step_busy[recent] = {};
+  /// At the start of a step: the last one's work into the ring.
+  void close_step() {
+    if (busy == 0) return;
+    step_busy[steps % recent] = busy;
+    ++steps;
+    busy = 0;
+  }
+  /// The median of the ring's steps (0 if none).
+  double median_step() const {
+    const long long n = std::min<long long>(steps, recent);
+    if (n == 0) return 0;
+    std::uint64_t v[recent];
+    std::copy(step_busy, step_busy + n, v);
+    std::nth_element(v, v + n / 2, v + n);
+    return static_cast<double>(v[n / 2]);
+  }
 };
 
-/// The calling thread's slots, kept from step to step.
-std::vector<ThreadSlot>& kept_slots(int threads) {
-  static thread_local std::vector<ThreadSlot> slots;
-  if (slots.size() != static_cast<std::size_t>(threads)) slots.assign(threads, ThreadSlot{});
-  return slots;
+/// The calling thread's slots and balancer, kept from step to step (anew for another count).
+struct KeptTeam {
+  std::vector<ThreadSlot> slot;
+  SplitBalancer balancer;
+  /// list.split as the threads read it in a step: a copy the leader writes only when the split
+  /// changes, so that its line stays in both cores' caches (the list's own header shares lines
+  /// the leader writes every step: a cache-line transfer per phase for the others).
+  std::vector<std::int32_t> split;
+};
+KeptTeam& kept_team(int threads) {
+  static thread_local KeptTeam kept;
+  if (kept.slot.size() != static_cast<std::size_t>(threads)) kept = KeptTeam{std::vector<ThreadSlot>(threads), {}};
+  return kept;
+}
+
+/// At a list build of a threaded run: SplitBalancer's turn, given each thread's median step of
+/// work over at least 16 steps, which then start again. The median, not the sum: a thread
+/// descheduled for another process (a time slice, ~1 ms against a ~60 µs step) shows it on a
+/// few steps only, and that stall does not shrink with its share of the particles — a slower
+/// core shows on every step (27 % at N = 20000 on this VM's CPU 0 for hours). Called by one
+/// member while the others wait, so it may read and reset every slot.
+void rebalance(State& s, KeptTeam& team) {
+  if (!s.balance_threads || s.list.split.size() != team.slot.size() + 1) return;
+  for (const ThreadSlot& t : team.slot)
+    if (t.steps < SplitBalancer::min_steps) return;
+  if (team.balancer.steps() < SplitBalancer::min_steps) return;
+  std::vector<double> busy(team.slot.size());
+  for (std::size_t t = 0; t < team.slot.size(); ++t) busy[t] = team.slot[t].median_step();
+  team.balancer.at_build(s.list.split, busy);
+  for (ThreadSlot& t : team.slot) t.steps = 0;
 }
 
 void leave_pending(State& s, double dt) {
@@ -168,21 +216,36 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
   if (threads == 1) return serial_step(s, law, dt, virial, track, end, checks);
   // One team body per step (step_team.hpp: the run's threads, kept from step to step).
   // Owner computes: thread t kicks, drifts and sums the forces of its own particles
-  // [N t/T, N (t+1)/T) only (pair_forces_owned), each particle's force in the serial loop's
-  // order, so the trajectory is that of one thread, bit for bit; only the pair sums (virial)
-  // are added thread by thread. No thread writes another's particles' forces, so
-  // there are no force buffers to add. The list built by the team is the serial one.
+  // list.split[t] … list.split[t+1] only (pair_forces_owned), each particle's force in the
+  // serial loop's order, so the trajectory is that of one thread, bit for bit, and the virial
+  // goes by 64-particle segments folded in order: the one-thread sums too. No thread writes
+  // another's particles' forces, so there are no force buffers to add. The list built by the
+  // team is the serial one. No bit depends on the split, so builds move it to where the
+  // threads' measured times are equal (rebalance, thread_split.hpp).
   if (!thread_pairs_current(s, threads)) assign_thread_pairs(s, threads);  // a list built outside a step
   const double h_prev = take_pending(s);
-  std::vector<ThreadSlot>& slot = kept_slots(threads);
+  KeptTeam& kept = kept_team(threads);
+  if (kept.split != s.list.split) kept.split = s.list.split;
+  std::vector<ThreadSlot>& slot = kept.slot;
   bool committed = false;
   BoxStep taken{};
   BuildScratch& scratch = kept_build_scratch();  // the caller's, shared by the team when the list is rebuilt
-  auto particles = [&](int t) { return std::pair{particles_begin(n, t, threads), particles_begin(n, t + 1, threads)}; };
+  double* const segment_virial = virial ? kept_segment_virial(n) : nullptr;
+  // Each thread times its own work (not its waits) for rebalance(); the split is read anew in
+  // each phase, as a build may move it.
+  const bool timing = s.balance_threads;
+  auto timed = [&](int t, auto&& work) {
+    const std::pair<int, int> mine{kept.split[t], kept.split[t + 1]};
+    if (!timing) return work(mine);
+    const std::uint64_t start = work_ticks();
+    work(mine);
+    slot[t].busy += work_ticks() - start;
+  };
+  const std::uint64_t body_start = work_ticks();
   run_in_team(threads, [&](const TeamMember& team) {
     team.each(threads, [&](int t) {
-      const auto [lo, hi] = particles(t);
-      slot[t].drift2 = kick_drift(s, h_prev, dt, lo, hi);
+      slot[t].close_step();
+      timed(t, [&](std::pair<int, int> mine) { slot[t].drift2 = kick_drift(s, h_prev, dt, mine.first, mine.second); });
     });
     // A plain step has one barrier, after the drift (the pairs read every thread's
     // positions), and the body's end (two on steps that end with their velocities). Every
@@ -204,39 +267,42 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
       if (b.rebuild) {
         build_neighbour_list_in_team(s, scratch, team, threads);
         team.single([&] {
+          rebalance(s, kept);
           assign_thread_pairs(s, threads);
+          kept.split = s.list.split;
           if (track) s.list.begin_tracked_evaluation();
         });
       }
     }
     // Without a change the state still holds the old box: the pairs see b's, and the next stamp.
-    const PairStep ps =
-        change ? pair_step(s, law.zeta, virial, track)
-               : pair_step(s, b.offset, b.wraps, static_cast<std::uint8_t>(s.list.contact_stamp + (track ? 1 : 0)),
-                           law.zeta, virial, track);
-    team.each(threads, [&](int t) { slot[t].part = pair_forces_owned(s, ps, t, threads); });
+    PairStep ps = change ? pair_step(s, law.zeta, virial, track)
+                         : pair_step(s, b.offset, b.wraps,
+                                     static_cast<std::uint8_t>(s.list.contact_stamp + (track ? 1 : 0)), law.zeta,
+                                     virial, track);
+    ps.segment_virial = segment_virial;
+    team.each(threads, [&](int t) { timed(t, [&](auto) { slot[t].part = pair_forces_owned(s, ps, t); }); });
     if (end == StepEnd::kick_pending) return;
     team.barrier();  // other threads' pairs read these velocities for their dashpots
     if (!checks) {
       team.each(threads, [&](int t) {
-        const auto [lo, hi] = particles(t);
-        end_kick(s, 0.5 * dt, lo, hi);
+        timed(t, [&](std::pair<int, int> mine) { end_kick(s, 0.5 * dt, mine.first, mine.second); });
       });
       return;
     }
     // Each thread checks the particles it just kicked; the peculiar sums handed from thread
     // to thread in order (one accumulator: the bits of one loop, as the sampler's).
     team.each(threads, [&](int t) {
-      const auto [lo, hi] = particles(t);
-      end_kick(s, 0.5 * dt, lo, hi);
-      slot[t].carry = non_finite_carry(s, lo, hi);
+      timed(t, [&](std::pair<int, int> mine) {
+        end_kick(s, 0.5 * dt, mine.first, mine.second);
+        slot[t].carry = non_finite_carry(s, mine.first, mine.second);
+      });
     });
     if (checks->kinetics)
       team.each_in_order(threads, [&](int t) {
-        const auto [lo, hi] = particles(t);
-        add_peculiar_sums(s, lo, hi, checks->peculiar);
+        timed(t, [&](std::pair<int, int> mine) { add_peculiar_sums(s, mine.first, mine.second, checks->peculiar); });
       });
   });
+  kept.balancer.step_taken(work_ticks() - body_start);
   if (checks)
     for (const ThreadSlot& t : slot) checks->non_finite = checks->non_finite || t.carry != 0;
   if (!committed) {  // the box update every thread took, written back once all have read the old one
@@ -244,8 +310,9 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
     if (track) s.list.begin_tracked_evaluation();  // the stamp was below 255: just the next one
   }
   if (end == StepEnd::kick_pending) leave_pending(s, dt);
-  PairSums sums = slot.front().part;  // added in thread order: bit-identical for a given count
+  PairSums sums = slot.front().part;  // added in thread order, the virial folded by segment
   for (std::size_t t = 1; t < slot.size(); ++t) sums.add(slot[t].part);
+  if (virial) fold_segment_virial(segment_virial, n, sums);
   return sums;
 }
 

@@ -42,12 +42,40 @@ PairStep pair_step(const State& s, double zeta, bool virial, bool track) {
   return pair_step(s, s.offset, s.list.offset_wraps, s.list.contact_stamp, zeta, virial, track);
 }
 
-PairSums pair_forces_all(State& s, const PairStep& ps) { return dispatch(s, ps, 0, s.list.interior, nullptr); }
+double* kept_segment_virial(int n) {
+  static thread_local std::vector<double> segments;
+  segments.resize(2 * virial_segments(n));
+  return segments.data();
+}
 
-PairSums pair_forces_owned(State& s, const PairStep& ps, int t, int threads) {
+void fold_segment_virial(const double* segment_virial, int n, PairSums& sums) {
+  double trace = 0, xy = 0;
+  for (std::size_t g = 0, end = virial_segments(n); g < end; ++g) {
+    trace += segment_virial[2 * g];
+    xy += segment_virial[2 * g + 1];
+  }
+  sums.virial_trace = trace;
+  sums.virial_xy = xy;
+}
+
+PairSums pair_forces_all(State& s, const PairStep& ps) {
+  if (!ps.virial) return dispatch(s, ps, 0, s.list.interior, nullptr);
+  PairStep with_segments = ps;
+  with_segments.segment_virial = kept_segment_virial(s.N);
+  std::fill_n(with_segments.segment_virial, 2 * virial_segments(s.N), 0.0);
+  PairSums sums = dispatch(s, with_segments, 0, s.list.interior, nullptr);
+  fold_segment_virial(with_segments.segment_virial, s.N, sums);
+  return sums;
+}
+
+PairSums pair_forces_owned(State& s, const PairStep& ps, int t) {
   const NeighbourList& list = s.list;
-  const int lo = particles_begin(s.N, t, threads), hi = particles_begin(s.N, t + 1, threads);
-  if (hi == lo) return {};  // (more threads than particles)
+  const auto [lo, hi] = thread_particles(s, t);
+  if (hi == lo) return {};  // (more threads than segments)
+  if (ps.virial) {  // its own segments: split points lie on segment boundaries
+    const std::size_t first = static_cast<std::size_t>(lo) >> virial_segment_shift;
+    std::fill(ps.segment_virial + 2 * first, ps.segment_virial + 2 * virial_segments(hi), 0.0);
+  }
   const OwnedRange owned{static_cast<std::uint32_t>(lo), static_cast<std::uint32_t>(hi - lo)};
   return dispatch(s, ps, list.incoming[t], list.own[t + 1], &owned);
 }
@@ -59,20 +87,20 @@ bool thread_pairs_current(const State& s, int threads) {
 
 void assign_thread_pairs(State& s, int threads) {
   NeighbourList& list = s.list;
+  if (list.split.size() != static_cast<std::size_t>(threads) + 1 || list.split.back() != s.N)
+    list.split = equal_split(s.N, threads);
   const std::size_t interior = list.interior;
   // The interior segment is sorted by i (builds scan i in order), and j > i there.
   list.own.resize(threads + 1);
-  for (int t = 0; t <= threads; ++t) {
-    list.own[t] = list.first_pair_from(0, interior, particles_begin(s.N, t, threads));
-  }
+  for (int t = 0; t <= threads; ++t) list.own[t] = list.first_pair_from(0, interior, list.split[t]);
   list.incoming.assign(list.own.begin(), list.own.end() - 1);
   // The thread of each pair's j, where it is a later one than i's: that thread must start there.
-  // (The largest u with ⌊N u/T⌋ ≤ p, i.e. N u < (p + 1) T.)
+  // (The last u with split[u] ≤ p: threads owning nothing are passed over.)
   auto thread_of = [&](std::int32_t p) {
-    return static_cast<int>(((static_cast<long long>(p) + 1) * threads - 1) / s.N);
+    return static_cast<int>(std::upper_bound(list.split.begin(), list.split.end(), p) - list.split.begin()) - 1;
   };
   for (int t = 0; t + 1 < threads; ++t) {
-    const std::int32_t hi = particles_begin(s.N, t + 1, threads);
+    const std::int32_t hi = list.split[t + 1];
     for (std::size_t k = list.own[t]; k < list.own[t + 1]; ++k)
       if (list.j(k) >= hi) {
         const int u = thread_of(list.j(k));
@@ -98,15 +126,16 @@ PairSums compute_pair_forces(State& s, const SpringDashpot& law, bool virial, bo
   // Each thread zeroes and fills only its own particles' forces: no buffers, no reduction, and
   // the forces are the serial loop's bits.
   std::vector<PairSums> part(threads);
+  if (ps.virial) ps.segment_virial = kept_segment_virial(s.N);
   run_in_team(threads, [&](const TeamMember& team) {
     team.each(threads, [&](int t) {
-      const int lo = particles_begin(s.N, t, threads), hi = particles_begin(s.N, t + 1, threads);
+      const auto [lo, hi] = thread_particles(s, t);
       std::fill(s.fx.begin() + lo, s.fx.begin() + hi, 0.0);
       std::fill(s.fy.begin() + lo, s.fy.begin() + hi, 0.0);
-      part[t] = pair_forces_owned(s, ps, t, threads);
+      part[t] = pair_forces_owned(s, ps, t);
     });
   });
-  return summed_in_thread_order(part);
+  return summed_in_thread_order(part, ps, s.N);
 }
 
 }  // namespace jamflow::sim

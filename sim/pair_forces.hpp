@@ -5,11 +5,13 @@
 // only when collisions are measured.
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "sim/contact_law.hpp"
 #include "sim/lees_edwards_box.hpp"
 #include "sim/state.hpp"
+#include "sim/thread_split.hpp"
 
 namespace jamflow::sim {
 
@@ -55,6 +57,9 @@ struct PairStep {
   std::uint8_t stamp;  ///< this evaluation's contact stamp (NeighbourList::in_contact)
   bool virial, track;
   PairPass pass = PairPass::automatic;
+  /// Sampling steps (virial): where the pair loop adds each pair's virial, by the segment of
+  /// its i (thread_split.hpp), two values per segment (trace, xy); fold_segment_virial sums them.
+  double* segment_virial = nullptr;
 };
 
 /// The PairStep of the state as it is (offset, wraps and stamp already advanced).
@@ -70,13 +75,12 @@ struct OwnedRange {
   bool has(std::size_t p) const { return static_cast<std::uint32_t>(p) - lo < count; }  // (wraps below lo)
 };
 
-/// Thread t's particles of `threads`: [particles_begin(N, t, T), particles_begin(N, t + 1, T)).
-inline int particles_begin(int n, int t, int threads) {
-  return static_cast<int>(static_cast<long long>(n) * t / threads);
-}
+/// Thread t's particles [first, second): list.split, as assign_thread_pairs left it.
+inline std::pair<int, int> thread_particles(const State& s, int t) { return {s.list.split[t], s.list.split[t + 1]}; }
 
-/// Sets list.incoming and list.own for the current list and `threads` (one pass over the
-/// interior pairs; the threaded evaluations call it after each build).
+/// Sets list.incoming and list.own for the current list, `threads` and list.split (made the
+/// equal split first when it is not one of `threads`; one pass over the interior pairs; the
+/// threaded evaluations call it after each build).
 void assign_thread_pairs(State& s, int threads);
 /// True when they are those of the current list and thread count.
 bool thread_pairs_current(const State& s, int threads);
@@ -85,16 +89,27 @@ bool thread_pairs_current(const State& s, int threads);
 /// only, into s.fx, s.fy (which the caller has zeroed for them), from every pair touching one
 /// of them — its interior pairs, the earlier ones whose j is its own (list.incoming), and the
 /// image pairs — in list order, so each particle's force is summed in the order and with the
-/// bits of the serial loop, whatever the thread count. A pair's virial, contact count, stamp
-/// and overlap are taken by the thread owning its i (once). Reads s.xy, s.vx, s.vy.
-PairSums pair_forces_owned(State& s, const PairStep& ps, int t, int threads);
-/// The serial evaluation: every pair into s.fx, s.fy.
+/// bits of the serial loop, whatever the thread count and split. A pair's virial (into the
+/// segment of its i, which the thread zeroes first: its own), contact count, stamp and overlap
+/// are taken by the thread owning its i (once); the caller folds the segments
+/// (summed_in_thread_order). Reads s.xy, s.vx, s.vy.
+PairSums pair_forces_owned(State& s, const PairStep& ps, int t);
+/// The serial evaluation: every pair into s.fx, s.fy (the virial folded from its segments).
 PairSums pair_forces_all(State& s, const PairStep& ps);
 
-/// The threads' parts of one evaluation added in thread order (bit-identical for a given count).
-inline PairSums summed_in_thread_order(const std::vector<PairSums>& part) {
+/// The calling thread's virial segments for N particles (2 per segment), kept between calls;
+/// a threaded evaluation takes the leader's and hands it to the team in PairStep.
+double* kept_segment_virial(int n);
+/// Sets sums' virial to the segments' values summed in segment order: the same bits whichever
+/// threads filled which segments.
+void fold_segment_virial(const double* segment_virial, int n, PairSums& sums);
+
+/// The threads' parts of one evaluation added in thread order, the virial folded from the
+/// segments (the same bits for any thread count and split).
+inline PairSums summed_in_thread_order(const std::vector<PairSums>& part, const PairStep& ps, int n) {
   PairSums sums = part.front();
   for (std::size_t t = 1; t < part.size(); ++t) sums.add(part[t]);
+  if (ps.virial) fold_segment_virial(ps.segment_virial, n, sums);
   return sums;
 }
 

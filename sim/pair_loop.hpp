@@ -25,7 +25,8 @@ namespace jamflow::sim::JAMFLOW_PAIR_LOOP_NS {
 typedef double v2d __attribute__((vector_size(16), may_alias));
 
 /// Pairs [begin, end) of the list, forces added into fx, fy (Owned: only those on `owned`
-/// particles, and only pairs whose i is owned counted in the sums and stamped).
+/// particles, and only pairs whose i is owned counted in the sums and stamped); Virial: each
+/// pair's virial added into the segment of its i in segment_virial (thread_split.hpp).
 /// Shifted: the pairs see an image of j (code != own_image), displaced as ImageTable says.
 /// The pairs go in blocks, each in one of two ways (PairPass), as the previous block's share of
 /// contacts says: one pass with a branch on contact where contacts are rare, or, where they are
@@ -36,7 +37,7 @@ typedef double v2d __attribute__((vector_size(16), may_alias));
 template <bool Virial, bool Track, bool Shifted, bool Owned>
 void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, std::uint8_t stamp, const ImageTable& images,
                 PairPass pass, std::size_t begin, std::size_t end, double* __restrict fx, double* __restrict fy,
-                const OwnedRange& owned, PairSums& sums) {
+                double* __restrict segment_virial, const OwnedRange& owned, PairSums& sums) {
   const char* __restrict xy = reinterpret_cast<const char*>(s.xy.data());
   const double* __restrict vx = s.vx.data();
   const double* __restrict vy = s.vy.data();
@@ -45,7 +46,7 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
   const std::uint32_t* __restrict byte_j = s.list.xy_byte_j.data();
   const double* __restrict cut2 = s.list.range2.data();
   const std::uint8_t* __restrict code = s.list.image.data();
-  double worst = sums.worst_overlap, vir = 0, vir_xy = 0;
+  double worst = sums.worst_overlap;
   long long contacts = 0, fresh = 0;
   int worst_particle = sums.worst_particle;
   const std::uint8_t previous = static_cast<std::uint8_t>(stamp - 1);
@@ -81,9 +82,10 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
       worst = overlap / sigma;
       worst_particle = static_cast<int>(i);
     }
-    if constexpr (Virial) {
-      vir += dist * f;
-      vir_xy += dx * dy / dist * f;
+    if constexpr (Virial) {  // into i's segment: the same sums whichever thread owns it
+      double* v = segment_virial + 2 * (i >> virial_segment_shift);
+      v[0] += dist * f;
+      v[1] += dx * dy / dist * f;
       ++contacts;
     }
     if constexpr (Track) {
@@ -164,8 +166,6 @@ void pair_range(const State& s, std::uint8_t* __restrict touching, double zeta, 
   }
   sums.worst_overlap = worst;
   sums.worst_particle = worst_particle;
-  sums.virial_trace += vir;
-  sums.virial_xy += vir_xy;
   sums.contacts += contacts;
   sums.new_contacts += fresh;
 }
@@ -178,9 +178,9 @@ PairSums pairs(State& s, const PairStep& ps, std::size_t begin, std::size_t end,
   double* fx = s.fx.data();
   double* fy = s.fy.data();
   pair_range<Virial, Track, false, Owned>(s, touching, ps.zeta, ps.stamp, ps.images, ps.pass, begin, end, fx, fy,
-                                          owned, sums);
+                                          ps.segment_virial, owned, sums);
   pair_range<Virial, Track, true, Owned>(s, touching, ps.zeta, ps.stamp, ps.images, ps.pass, s.list.interior,
-                                         s.list.size(), fx, fy, owned, sums);
+                                         s.list.size(), fx, fy, ps.segment_virial, owned, sums);
   return sums;
 }
 

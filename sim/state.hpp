@@ -51,9 +51,12 @@ struct NeighbourList {
   long long offset_wraps = 0;
   long long builds = 0;
   /// For threaded evaluations (pair_forces.hpp, owner computes): thread t of `threads`
-  /// adds forces only into its own particles [N t/T, N (t+1)/T); its interior pairs are those
-  /// from incoming[t] (the first whose j is one of its particles while i is not) to the end
-  /// of the pairs whose i is its own, own[t] … own[t+1]. Found for build `ranges_build`.
+  /// adds forces only into its own particles [split[t], split[t+1]) (thread_split.hpp: about
+  /// N/T each at first, then following the threads' measured speed; no bit depends on it); its
+  /// interior pairs are those from incoming[t] (the first whose j is one of its particles while
+  /// i is not) to the end of the pairs whose i is its own, own[t] … own[t+1]. Found for build
+  /// `ranges_build`.
+  std::vector<std::int32_t> split;
   std::vector<std::size_t> incoming, own;
   int ranges_threads = 0;
   long long ranges_build = -1;
@@ -98,6 +101,9 @@ struct State {
   std::vector<std::int32_t> id;  ///< original particle number (arrays are re-sorted by cell)
   NeighbourList list;
   int threads = 1;  ///< OpenMP threads for the pair and integration loops (a parameter, not state)
+  /// Threaded steps move list.split towards equal time per thread at list builds (speed only:
+  /// off for measurements of equal stripes, bench_engine --equal-split).
+  bool balance_threads = true;
   /// The last step left its second half kick to the next one (StepEnd::kick_pending, which
   /// saves a pass over memory and a barrier): vx, vy are the half-step velocities, and fx, fy
   /// the forces their second half kick still has to add.

@@ -10,6 +10,7 @@ jamflow_test(test_sim_conservation SOURCES test_conservation.cpp LIBS jamflow_si
 jamflow_test(test_sim_block_average SOURCES test_block_average.cpp LIBS jamflow_sim GSL::gsl LABELS sim)
 jamflow_test(test_sim_run SOURCES test_run.cpp LIBS jamflow_sim jamflow_hdf5 LABELS sim)
 jamflow_test(test_sim_threads SOURCES test_threads.cpp LIBS jamflow_sim OpenMP::OpenMP_CXX LABELS sim)
+jamflow_test(test_sim_thread_split SOURCES test_thread_split.cpp LIBS jamflow_sim LABELS sim)
 jamflow_test(test_sim_kick_pending SOURCES test_kick_pending.cpp LIBS jamflow_sim LABELS sim)
 jamflow_test(test_sim_cli SOURCES test_cli_sim.cpp LIBS jamflow_sim LABELS sim)
 jamflow_test(test_sim_near_rigid SOURCES test_near_rigid_limit.cpp LIBS jamflow_sim LABELS sim)

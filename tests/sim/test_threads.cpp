@@ -1,7 +1,8 @@
 // OpenMP inside one run (owner computes, pair_forces_owned): every thread sums the forces of
-// its own particles in the serial loop's order, so forces and the whole trajectory are the
-// one-thread bits at any thread count; only the pair sums (virial) are added thread by thread,
-// equal to round-off. A run is bit-identical for a fixed thread count.
+// its own particles in the serial loop's order, and the virial goes by 64-particle segments
+// folded in order, so forces, virial and the whole trajectory are the one-thread bits at any
+// thread count and any split of the particles between the threads (which follows their
+// measured speed: thread_split.hpp).
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -67,8 +68,36 @@ TEST(Threads, ForcesAreTheSerialBitsAtAnyThreadCount) {
     EXPECT_EQ(a.contacts, b.contacts) << "each pair counted once, by the thread of its i";
     EXPECT_EQ(a.new_contacts, b.new_contacts);
     EXPECT_EQ(a.worst_overlap, b.worst_overlap);
-    EXPECT_NEAR(a.virial_trace, b.virial_trace, 1e-12 * std::abs(a.virial_trace));
-    EXPECT_NEAR(a.virial_xy, b.virial_xy, 1e-12 * std::abs(a.virial_trace));
+    EXPECT_TRUE(same_bits(a.virial_trace, b.virial_trace));
+    EXPECT_TRUE(same_bits(a.virial_xy, b.virial_xy));
+  }
+}
+
+// Splits far from the equal one (segment boundaries; one thread with almost nothing, or
+// nothing at all): the same forces, flags, counts and virial bits as one thread.
+TEST(Threads, ForcesDoNotDependOnTheSplit) {
+  State start = random_state(3000, 0.8, 22);
+  build_neighbour_list(start);
+  const SpringDashpot law{0.1};
+  State serial = start;
+  const PairSums a = compute_pair_forces(serial, law, true, true);
+  ASSERT_GT(a.contacts, 500);
+  const std::vector<std::vector<std::int32_t>> splits = {
+      {0, 64, 3000}, {0, 2944, 3000}, {0, 0, 3000}, {0, 1536, 1600, 3000}, {0, 640, 640, 2560, 3000}};
+  for (const auto& split : splits) {
+    SCOPED_TRACE(::testing::Message() << split.size() - 1 << " threads, second cut " << split[1]);
+    State threaded = start;
+    threaded.threads = static_cast<int>(split.size()) - 1;
+    threaded.list.split = split;
+    const PairSums b = compute_pair_forces(threaded, law, true, true);
+    ASSERT_EQ(threaded.list.split, split) << "the test's split was not the one used";
+    EXPECT_TRUE(same_bits(serial.fx, threaded.fx));
+    EXPECT_TRUE(same_bits(serial.fy, threaded.fy));
+    EXPECT_EQ(serial.list.contact_flags(), threaded.list.contact_flags());
+    EXPECT_EQ(a.contacts, b.contacts);
+    EXPECT_EQ(a.new_contacts, b.new_contacts);
+    EXPECT_TRUE(same_bits(a.virial_trace, b.virial_trace));
+    EXPECT_TRUE(same_bits(a.virial_xy, b.virial_xy));
   }
 }
 
@@ -93,12 +122,46 @@ TEST(Threads, TrajectoryIsTheSerialOneAtAnyThreadCount) {
         ASSERT_TRUE(same_bits(serial.xy, s.xy)) << s.threads << ' ' << step;
         ASSERT_TRUE(same_bits(serial.vx, s.vx)) << s.threads << ' ' << step;
         ASSERT_TRUE(same_bits(serial.vy, s.vy)) << s.threads << ' ' << step;
-        ASSERT_NEAR(a.virial_trace, b.virial_trace, 1e-12 * std::abs(a.virial_trace)) << s.threads << ' ' << step;
+        ASSERT_TRUE(same_bits(a.virial_trace, b.virial_trace)) << s.threads << ' ' << step;
+        ASSERT_TRUE(same_bits(a.virial_xy, b.virial_xy)) << s.threads << ' ' << step;
       }
     }
   }
   EXPECT_GT(serial.list.builds - start.list.builds, 5) << "the test should cross rebuilds";
   for (const State& s : threaded) EXPECT_EQ(s.list.builds, serial.list.builds);
+}
+
+// The split moved between steps and at builds (as rebalance does, but arbitrarily; the
+// balancing itself off): still the one-thread trajectory and sums.
+TEST(Threads, TrajectoryDoesNotDependOnSplitChanges) {
+  const SpringDashpot law{0.3};
+  const State start = strongly_sheared_state(law);
+  State serial = start, threaded = start;
+  serial.threads = 1;
+  threaded.threads = 2;
+  threaded.balance_threads = false;
+  const int segments = static_cast<int>(virial_segments(start.N));
+  long long moved = 0;
+  for (int step = 1; step <= 300; ++step) {
+    const bool sample = step % 5 == 0;
+    const StepEnd end = sample ? StepEnd::velocities : StepEnd::kick_pending;
+    if (step % 7 == 0) {  // a new cut, taken up at once (the pair ranges found anew)
+      threaded.list.split = {0, std::min(threaded.N, (step * 13 % segments) * virial_segment), threaded.N};
+      threaded.list.ranges_build = -1;
+      ++moved;
+    }
+    const PairSums a = velocity_verlet_step(serial, law, 0.2, sample, true, end);
+    const PairSums b = velocity_verlet_step(threaded, law, 0.2, sample, true, end);
+    ASSERT_EQ(a.contacts, b.contacts) << step;
+    if (sample) {
+      ASSERT_TRUE(same_bits(serial.xy, threaded.xy)) << step;
+      ASSERT_TRUE(same_bits(serial.vx, threaded.vx)) << step;
+      ASSERT_TRUE(same_bits(a.virial_trace, b.virial_trace)) << step;
+      ASSERT_TRUE(same_bits(a.virial_xy, b.virial_xy)) << step;
+    }
+  }
+  EXPECT_GT(moved, 40);
+  EXPECT_GT(serial.list.builds - start.list.builds, 5) << "the test should cross rebuilds";
 }
 
 TEST(Threads, FixedThreadCountIsBitIdentical) {
@@ -119,11 +182,11 @@ TEST(Threads, ARunWithoutItsThreadsHasTheTeamsBits) {
 }
 
 TEST(Threads, ObservablesIndependentOfThreadCount) {
-  // The same trajectory: the kinetic means are the same bits; the stress (virial) to round-off.
-  const RunOutcome a = run(threaded(1)), b = run(threaded(2));
-  for (const char* key : {"T", "Z"}) EXPECT_EQ(a.summary[key]["mean"].get<double>(), b.summary[key]["mean"].get<double>()) << key;
-  for (const char* key : {"P_star", "eta_star"}) {
-    const double ma = a.summary[key]["mean"], mb = b.summary[key]["mean"];
-    EXPECT_NEAR(ma, mb, 1e-12 * std::abs(ma)) << key;
+  // The same trajectory and the same segment sums: every observable, its error too, the same bits.
+  const RunOutcome a = run(threaded(1));
+  for (const int threads : {2, 3}) {
+    const RunOutcome b = run(threaded(threads));
+    EXPECT_EQ(physics(a.summary).dump(), physics(b.summary).dump()) << threads << " threads";
+    EXPECT_TRUE(same_bits(a.summary["P_star"]["mean"].get<double>(), b.summary["P_star"]["mean"].get<double>()));
   }
 }
