@@ -152,15 +152,16 @@ struct alignas(128) ThreadSlot {
 /// The calling thread's slots and balancer, kept from step to step (anew for another count).
 struct KeptTeam {
   std::vector<ThreadSlot> slot;
-  SplitBalancer balancer;
   /// list.split as the threads read it in a step: a copy the leader writes only when the split
   /// changes, so that its line stays in both cores' caches (the list's own header shares lines
   /// the leader writes every step: a cache-line transfer per phase for the others).
   std::vector<std::int32_t> split;
+  /// The leader's alone, written every step: a 128-byte block apart from what all members read.
+  alignas(128) SplitBalancer balancer;
 };
 KeptTeam& kept_team(int threads) {
   static thread_local KeptTeam kept;
-  if (kept.slot.size() != static_cast<std::size_t>(threads)) kept = KeptTeam{std::vector<ThreadSlot>(threads), {}};
+  if (kept.slot.size() != static_cast<std::size_t>(threads)) kept = KeptTeam{std::vector<ThreadSlot>(threads), {}, {}};
   return kept;
 }
 
@@ -171,7 +172,10 @@ KeptTeam& kept_team(int threads) {
 /// core shows on every step (27 % at N = 20000 on this VM's CPU 0 for hours). Called by one
 /// member while the others wait, so it may read and reset every slot.
 void rebalance(State& s, KeptTeam& team) {
-  if (!s.balance_threads || s.list.split.size() != team.slot.size() + 1) return;
+  const int threads = static_cast<int>(team.slot.size());
+  if (!s.balance_threads || s.N < SplitBalancer::min_particles_per_thread * threads ||
+      s.list.split.size() != team.slot.size() + 1)
+    return;
   for (const ThreadSlot& t : team.slot)
     if (t.steps < SplitBalancer::min_steps) return;
   if (team.balancer.steps() < SplitBalancer::min_steps) return;
@@ -233,8 +237,8 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
   double* const segment_virial = virial ? kept_segment_virial(n) : nullptr;
   // Each thread times its own work (not its waits) for rebalance(); the split is read anew in
   // each phase, as a build may move it.
-  const bool timing = s.balance_threads;
-  auto timed = [&](int t, auto&& work) {
+  const bool timing = s.balance_threads && n >= SplitBalancer::min_particles_per_thread * threads;
+  auto timed = [&kept, &slot, timing](int t, auto&& work) {
     const std::pair<int, int> mine{kept.split[t], kept.split[t + 1]};
     if (!timing) return work(mine);
     const std::uint64_t start = work_ticks();
@@ -242,7 +246,10 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
     slot[t].busy += work_ticks() - start;
   };
   const std::uint64_t body_start = work_ticks();
-  run_in_team(threads, [&](const TeamMember& team) {
+  // The scalars by value: the other members read them from the closure's few lines, not from
+  // wherever the leader's frame keeps each (every line the leader wrote this step is a transfer).
+  run_in_team(threads, [&, h_prev, dt, n, threads, virial, track, end, checks, segment_virial,
+                        timed](const TeamMember& team) {
     team.each(threads, [&](int t) {
       slot[t].close_step();
       timed(t, [&](std::pair<int, int> mine) { slot[t].drift2 = kick_drift(s, h_prev, dt, mine.first, mine.second); });

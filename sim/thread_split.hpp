@@ -40,6 +40,12 @@ std::vector<std::int32_t> balanced_split(const std::vector<std::int32_t>& split,
 /// and the split that equalised the work was 1–4 % slower. The trial keeps what the clock says.
 class SplitBalancer {
  public:
+  /// Balanced only from this many particles per thread: below, a thread's step is a few µs
+  /// and mostly fixed costs (lines from the other core) that no split removes. At N = 2401
+  /// on two threads moving 128 particles changed the second thread's work by ~3 %, and the
+  /// trials, each a coin toss in ±5 % of noise between build intervals, drifted the split to
+  /// 1792/609: mono 2.69e8 equal → 2.54e8–2.60e8.
+  static constexpr int min_particles_per_thread = 4096;
   /// The leader's wall ticks for one step's body.
   void step_taken(std::uint64_t ticks);
   /// At a build, from at least `min_steps` steps since the last call: may change `split`.
