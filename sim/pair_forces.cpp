@@ -87,8 +87,12 @@ bool thread_pairs_current(const State& s, int threads) {
 
 void assign_thread_pairs(State& s, int threads) {
   NeighbourList& list = s.list;
-  if (list.split.size() != static_cast<std::size_t>(threads) + 1 || list.split.back() != s.N)
-    list.split = equal_split(s.N, threads);
+  // A split must cut on segment boundaries (each thread's virial segments its own alone).
+  bool usable = list.split.size() == static_cast<std::size_t>(threads) + 1 && list.split.front() == 0 &&
+                list.split.back() == s.N;
+  for (std::size_t t = 1; usable && t < list.split.size(); ++t)
+    usable = list.split[t] >= list.split[t - 1] && (list.split[t] % virial_segment == 0 || list.split[t] == s.N);
+  if (!usable) list.split = equal_split(s.N, threads);
   const std::size_t interior = list.interior;
   // The interior segment is sorted by i (builds scan i in order), and j > i there.
   list.own.resize(threads + 1);

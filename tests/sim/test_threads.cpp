@@ -103,6 +103,21 @@ TEST(Threads, ForcesDoNotDependOnTheSplit) {
 
 // Sheared steps with rebuilds (the team's build, then the threads' pair ranges found anew),
 // sampling and pending kicks: positions and velocities stay the one-thread bits.
+// A split that does not cut on segment boundaries (two threads would share a segment's virial),
+// or is not one of the state's N, is replaced by the equal one.
+TEST(Threads, ASplitOffTheSegmentsIsReplaced) {
+  State s = random_state(3000, 0.8, 23);
+  build_neighbour_list(s);
+  for (const std::vector<std::int32_t>& bad : std::vector<std::vector<std::int32_t>>{
+           {0, 100, 3000}, {0, 1536, 2999}, {0, 1600, 1536, 3000}, {64, 1536, 3000}}) {
+    State t = s;
+    t.threads = static_cast<int>(bad.size()) - 1;
+    t.list.split = bad;
+    compute_pair_forces(t, SpringDashpot{0.1}, true, false);
+    EXPECT_EQ(t.list.split, equal_split(3000, t.threads)) << bad[1];
+  }
+}
+
 TEST(Threads, TrajectoryIsTheSerialOneAtAnyThreadCount) {
   const SpringDashpot law{0.3};
   const State start = strongly_sheared_state(law);
