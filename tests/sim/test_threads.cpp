@@ -35,6 +35,17 @@ Parameters threaded(int threads) {
   return parameters_from_json({{"N", 600}, {"tau_c", 5e-3}, {"strain_equil", 0.3}, {"strain_sample", 1.0},
                                {"threads", threads}});
 }
+/// A threaded evaluation's forces, flags, counts and virial against the serial one's, bit for bit.
+void expect_serial_bits(const State& serial, const State& threaded, const PairSums& a, const PairSums& b) {
+  EXPECT_TRUE(same_bits(serial.fx, threaded.fx));
+  EXPECT_TRUE(same_bits(serial.fy, threaded.fy));
+  EXPECT_EQ(serial.list.contact_flags(), threaded.list.contact_flags());
+  EXPECT_EQ(a.contacts, b.contacts) << "each pair counted once, by the thread of its i";
+  EXPECT_EQ(a.new_contacts, b.new_contacts);
+  EXPECT_EQ(a.worst_overlap, b.worst_overlap);
+  EXPECT_TRUE(same_bits(a.virial_trace, b.virial_trace));
+  EXPECT_TRUE(same_bits(a.virial_xy, b.virial_xy));
+}
 }  // namespace
 
 // 40 threads on N = 3000 give stripes of 75 particles, less than the ~110 (a row of cells) a
@@ -60,16 +71,9 @@ TEST(Threads, ForcesAreTheSerialBitsAtAnyThreadCount) {
       for (int u = 2; u < threads; ++u) beyond_next = beyond_next || threaded.list.incoming[u] < threaded.list.own[u - 1];
       EXPECT_TRUE(beyond_next) << "no pair reaches the thread after next: the case is not tested";
     }
-    EXPECT_TRUE(same_bits(serial.fx, threaded.fx));
-    EXPECT_TRUE(same_bits(serial.fy, threaded.fy));
-    EXPECT_EQ(serial.list.contact_flags(), threaded.list.contact_flags());
     EXPECT_GT(a.contacts, 500);
     EXPECT_GT(a.new_contacts, 10);
-    EXPECT_EQ(a.contacts, b.contacts) << "each pair counted once, by the thread of its i";
-    EXPECT_EQ(a.new_contacts, b.new_contacts);
-    EXPECT_EQ(a.worst_overlap, b.worst_overlap);
-    EXPECT_TRUE(same_bits(a.virial_trace, b.virial_trace));
-    EXPECT_TRUE(same_bits(a.virial_xy, b.virial_xy));
+    expect_serial_bits(serial, threaded, a, b);
   }
 }
 
@@ -91,18 +95,10 @@ TEST(Threads, ForcesDoNotDependOnTheSplit) {
     threaded.list.split = split;
     const PairSums b = compute_pair_forces(threaded, law, true, true);
     ASSERT_EQ(threaded.list.split, split) << "the test's split was not the one used";
-    EXPECT_TRUE(same_bits(serial.fx, threaded.fx));
-    EXPECT_TRUE(same_bits(serial.fy, threaded.fy));
-    EXPECT_EQ(serial.list.contact_flags(), threaded.list.contact_flags());
-    EXPECT_EQ(a.contacts, b.contacts);
-    EXPECT_EQ(a.new_contacts, b.new_contacts);
-    EXPECT_TRUE(same_bits(a.virial_trace, b.virial_trace));
-    EXPECT_TRUE(same_bits(a.virial_xy, b.virial_xy));
+    expect_serial_bits(serial, threaded, a, b);
   }
 }
 
-// Sheared steps with rebuilds (the team's build, then the threads' pair ranges found anew),
-// sampling and pending kicks: positions and velocities stay the one-thread bits.
 // A split that does not cut on segment boundaries (two threads would share a segment's virial),
 // or is not one of the state's N, is replaced by the equal one.
 TEST(Threads, ASplitOffTheSegmentsIsReplaced) {
@@ -118,6 +114,8 @@ TEST(Threads, ASplitOffTheSegmentsIsReplaced) {
   }
 }
 
+// Sheared steps with rebuilds (the team's build, then the threads' pair ranges found anew),
+// sampling and pending kicks: positions, velocities and the virial stay the one-thread bits.
 TEST(Threads, TrajectoryIsTheSerialOneAtAnyThreadCount) {
   const SpringDashpot law{0.3};
   const State start = strongly_sheared_state(law);
