@@ -125,44 +125,33 @@ struct alignas(128) ThreadSlot {
   double drift2 = 0;
   PairSums part;
   std::uint64_t carry = 0;
-  /// Ticks of work (kicks, drift, pairs; no waits) of the step under way, and of the last
-  /// `recent` steps since the split was last balanced (a ring; `steps` counts them all).
-  static constexpr int recent = 128;
+  /// Ticks of work (kicks, drift, pairs; no waits) of the step under way, and of the steps since
+  /// the split was last balanced.
   std::uint64_t busy = 0;
-  long long steps = 0;
-  std::uint64_t step_busy[recent] = {};
-  /// At the start of a step: the last one's work into the ring.
+  StepTimes steps;
+  /// At the start of a step: the last one's work into the series.
   void close_step() {
     if (busy == 0) return;
-    step_busy[steps % recent] = busy;
-    ++steps;
+    steps.add(busy);
     busy = 0;
-  }
-  /// The median of the ring's steps (0 if none).
-  double median_step() const {
-    const long long n = std::min<long long>(steps, recent);
-    if (n == 0) return 0;
-    std::uint64_t v[recent];
-    std::copy(step_busy, step_busy + n, v);
-    std::nth_element(v, v + n / 2, v + n);
-    return static_cast<double>(v[n / 2]);
   }
 };
 
 /// The calling thread's slots and balancer, kept from step to step (anew for another count).
 struct KeptTeam {
   std::vector<ThreadSlot> slot;
-  /// list.split as the threads read it in a step: a copy the leader writes only when the split
-  /// changes, so that its line stays in both cores' caches (the list's own header shares lines
-  /// the leader writes every step: a cache-line transfer per phase for the others).
-  std::vector<std::int32_t> split;
   /// The leader's alone, written every step: a 128-byte block apart from what all members read.
   alignas(128) SplitBalancer balancer;
 };
 KeptTeam& kept_team(int threads) {
   static thread_local KeptTeam kept;
-  if (kept.slot.size() != static_cast<std::size_t>(threads)) kept = KeptTeam{std::vector<ThreadSlot>(threads), {}, {}};
+  if (kept.slot.size() != static_cast<std::size_t>(threads)) kept = KeptTeam{std::vector<ThreadSlot>(threads), {}};
   return kept;
+}
+
+/// Whether a threaded run's split follows its threads (timed, balanced at builds).
+bool balancing(const State& s, int threads) {
+  return s.balance_threads && SplitBalancer::applies(s.N, threads);
 }
 
 /// At a list build of a threaded run: SplitBalancer's turn, given each thread's median step of
@@ -172,17 +161,13 @@ KeptTeam& kept_team(int threads) {
 /// core shows on every step (27 % at N = 20000 on this VM's CPU 0 for hours). Called by one
 /// member while the others wait, so it may read and reset every slot.
 void rebalance(State& s, KeptTeam& team) {
-  const int threads = static_cast<int>(team.slot.size());
-  if (!s.balance_threads || s.N < SplitBalancer::min_particles_per_thread * threads ||
-      s.list.split.size() != team.slot.size() + 1)
-    return;
+  if (!balancing(s, static_cast<int>(team.slot.size())) || s.list.split.size() != team.slot.size() + 1) return;
   for (const ThreadSlot& t : team.slot)
-    if (t.steps < SplitBalancer::min_steps) return;
-  if (team.balancer.steps() < SplitBalancer::min_steps) return;
+    if (t.steps.count() < SplitBalancer::min_steps) return;
   std::vector<double> busy(team.slot.size());
-  for (std::size_t t = 0; t < team.slot.size(); ++t) busy[t] = team.slot[t].median_step();
-  team.balancer.at_build(s.list.split, busy);
-  for (ThreadSlot& t : team.slot) t.steps = 0;
+  for (std::size_t t = 0; t < team.slot.size(); ++t) busy[t] = team.slot[t].steps.median();
+  if (team.balancer.at_build(s.list.split, busy))
+    for (ThreadSlot& t : team.slot) t.steps.clear();
 }
 
 void leave_pending(State& s, double dt) {
@@ -229,7 +214,6 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
   if (!thread_pairs_current(s, threads)) assign_thread_pairs(s, threads);  // a list built outside a step
   const double h_prev = take_pending(s);
   KeptTeam& kept = kept_team(threads);
-  if (kept.split != s.list.split) kept.split = s.list.split;
   std::vector<ThreadSlot>& slot = kept.slot;
   bool committed = false;
   BoxStep taken{};
@@ -237,9 +221,9 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
   double* const segment_virial = virial ? kept_segment_virial(n) : nullptr;
   // Each thread times its own work (not its waits) for rebalance(); the split is read anew in
   // each phase, as a build may move it.
-  const bool timing = s.balance_threads && n >= SplitBalancer::min_particles_per_thread * threads;
-  auto timed = [&kept, &slot, timing](int t, auto&& work) {
-    const std::pair<int, int> mine{kept.split[t], kept.split[t + 1]};
+  const bool timing = balancing(s, threads);
+  auto timed = [&s, &slot, timing](int t, auto&& work) {
+    const std::pair<int, int> mine = thread_particles(s, t);
     if (!timing) return work(mine);
     const std::uint64_t start = work_ticks();
     work(mine);
@@ -276,7 +260,6 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
         team.single([&] {
           rebalance(s, kept);
           assign_thread_pairs(s, threads);
-          kept.split = s.list.split;
           if (track) s.list.begin_tracked_evaluation();
         });
       }
@@ -309,7 +292,7 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
         timed(t, [&](std::pair<int, int> mine) { add_peculiar_sums(s, mine.first, mine.second, checks->peculiar); });
       });
   });
-  kept.balancer.step_taken(work_ticks() - body_start);
+  if (timing) kept.balancer.step_taken(work_ticks() - body_start);
   if (checks)
     for (const ThreadSlot& t : slot) checks->non_finite = checks->non_finite || t.carry != 0;
   if (!committed) {  // the box update every thread took, written back once all have read the old one
@@ -317,10 +300,7 @@ PairSums velocity_verlet_step(State& s, const SpringDashpot& law, double dt, boo
     if (track) s.list.begin_tracked_evaluation();  // the stamp was below 255: just the next one
   }
   if (end == StepEnd::kick_pending) leave_pending(s, dt);
-  PairSums sums = slot.front().part;  // added in thread order, the virial folded by segment
-  for (std::size_t t = 1; t < slot.size(); ++t) sums.add(slot[t].part);
-  if (virial) fold_segment_virial(segment_virial, n, sums);
-  return sums;
+  return summed_in_thread_order(slot, [](const ThreadSlot& t) -> const PairSums& { return t.part; }, segment_virial, n);
 }
 
 void complete_kick(State& s) {

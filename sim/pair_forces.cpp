@@ -139,7 +139,7 @@ PairSums compute_pair_forces(State& s, const SpringDashpot& law, bool virial, bo
       part[t] = pair_forces_owned(s, ps, t);
     });
   });
-  return summed_in_thread_order(part, ps, s.N);
+  return summed_in_thread_order(part, [](const PairSums& p) -> const PairSums& { return p; }, ps.segment_virial, s.N);
 }
 
 }  // namespace jamflow::sim

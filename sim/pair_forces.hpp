@@ -104,12 +104,13 @@ double* kept_segment_virial(int n);
 /// threads filled which segments.
 void fold_segment_virial(const double* segment_virial, int n, PairSums& sums);
 
-/// The threads' parts of one evaluation added in thread order, the virial folded from the
-/// segments (the same bits for any thread count and split).
-inline PairSums summed_in_thread_order(const std::vector<PairSums>& part, const PairStep& ps, int n) {
-  PairSums sums = part.front();
-  for (std::size_t t = 1; t < part.size(); ++t) sums.add(part[t]);
-  if (ps.virial) fold_segment_virial(ps.segment_virial, n, sums);
+/// The threads' parts of one evaluation (part_of(parts[t])) added in thread order, the virial
+/// folded from the segments when there are any (the same bits for any thread count and split).
+template <class Parts, class PartOf>
+PairSums summed_in_thread_order(const Parts& parts, PartOf part_of, const double* segment_virial, int n) {
+  PairSums sums = part_of(parts.front());
+  for (std::size_t t = 1; t < parts.size(); ++t) sums.add(part_of(parts[t]));
+  if (segment_virial) fold_segment_virial(segment_virial, n, sums);
   return sums;
 }
 

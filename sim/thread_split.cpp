@@ -61,18 +61,19 @@ std::vector<std::int32_t> balanced_split(const std::vector<std::int32_t>& split,
   return on_segments(cut, n);
 }
 
-void SplitBalancer::step_taken(std::uint64_t ticks) {
-  step_wall_[steps_ % recent] = ticks;
-  ++steps_;
+double StepTimes::median() const {
+  const long long n = std::min<long long>(count_, kept);
+  if (n == 0) return 0;
+  std::uint64_t v[kept];
+  std::copy(ticks_, ticks_ + n, v);
+  std::nth_element(v, v + n / 2, v + n);
+  return static_cast<double>(v[n / 2]);
 }
 
-void SplitBalancer::at_build(std::vector<std::int32_t>& split, const std::vector<double>& busy) {
-  if (steps_ < min_steps) return;
-  const long long n = std::min<long long>(steps_, recent);
-  std::vector<std::uint64_t> wall(step_wall_, step_wall_ + n);
-  std::nth_element(wall.begin(), wall.begin() + n / 2, wall.end());
-  const double step = static_cast<double>(wall[n / 2]);
-  steps_ = 0;
+bool SplitBalancer::at_build(std::vector<std::int32_t>& split, const std::vector<double>& busy) {
+  if (wall_.count() < min_steps) return false;
+  const double step = wall_.median();
+  wall_.clear();
   if (trying_ && before_.size() != split.size()) trying_ = false;  // (the split was reset meanwhile)
   if (trying_) {
     trying_ = false;
@@ -82,19 +83,20 @@ void SplitBalancer::at_build(std::vector<std::int32_t>& split, const std::vector
       split = before_;  // not better: back, and wait longer before the next try
       pause_ = next_pause_;
       next_pause_ = std::min(2 * next_pause_, 16);
-      return;
+      return true;
     }
   }
   if (pause_ > 0) {
     --pause_;
-    return;
+    return true;
   }
   std::vector<std::int32_t> proposal = balanced_split(split, busy);
-  if (proposal == split) return;
+  if (proposal == split) return true;
   before_ = split;
   before_step_ = step;
   split = std::move(proposal);
   trying_ = true;
+  return true;
 }
 
 std::uint64_t work_ticks() {

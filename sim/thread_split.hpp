@@ -31,6 +31,24 @@ std::vector<std::int32_t> equal_split(int n, int threads);
 /// time measured. A thread with none gets the mean speed of the others (it gets work back).
 std::vector<std::int32_t> balanced_split(const std::vector<std::int32_t>& split, const std::vector<double>& busy);
 
+/// The last 128 of a series of per-step tick counts, and their median.
+class StepTimes {
+ public:
+  static constexpr int kept = 128;
+  void add(std::uint64_t ticks) {
+    ticks_[count_ % kept] = ticks;
+    ++count_;
+  }
+  long long count() const { return count_; }  ///< added since the last clear()
+  void clear() { count_ = 0; }
+  /// The median of the last min(count, 128) (0 if none).
+  double median() const;
+
+ private:
+  std::uint64_t ticks_[kept] = {};
+  long long count_ = 0;
+};
+
 /// Decides, at list builds, where a threaded run's split goes: balanced_split's proposal from
 /// the threads' median work per step, tried for one build interval and kept only if the team's
 /// median step (the leader's wall time of the step bodies) got shorter by 1 %; otherwise the
@@ -46,18 +64,17 @@ class SplitBalancer {
   /// trials, each a coin toss in ±5 % of noise between build intervals, drifted the split to
   /// 1792/609: mono 2.69e8 equal → 2.54e8–2.60e8.
   static constexpr int min_particles_per_thread = 4096;
+  static bool applies(int n, int threads) { return n >= min_particles_per_thread * threads; }
   /// The leader's wall ticks for one step's body.
-  void step_taken(std::uint64_t ticks);
-  /// At a build, from at least `min_steps` steps since the last call: may change `split`.
+  void step_taken(std::uint64_t ticks) { wall_.add(ticks); }
+  /// At a build, from at least `min_steps` steps since the last turn: may change `split`, and
+  /// returns true (the caller's per-thread timings start again too); false when too few.
   /// `busy` is each thread's median work per step on the current split.
-  void at_build(std::vector<std::int32_t>& split, const std::vector<double>& busy);
+  bool at_build(std::vector<std::int32_t>& split, const std::vector<double>& busy);
   static constexpr int min_steps = 16;
-  long long steps() const { return steps_; }
 
  private:
-  static constexpr int recent = 128;
-  std::uint64_t step_wall_[recent] = {};
-  long long steps_ = 0;
+  StepTimes wall_;
   bool trying_ = false;
   std::vector<std::int32_t> before_;  ///< the split the trial left
   double before_step_ = 0;            ///< its median step
