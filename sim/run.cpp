@@ -225,6 +225,7 @@ RunOutcome run_in_this_team(const Parameters& p, const RunOptions& o, WorkCounte
     sampler.take_snapshot(s, clock.sheared_steps * per_step);
   nlohmann::json summary = summary_base("done");
   summary.update(sampler.observables(p, d, V));
+  summary.update(sampler.resolution(p, d, V));
   if (!o.files.result.empty()) write_result(o.files.result, pj, summary, s, sampler, sample_interval);
   if (work_out) *work_out = sampler.work;
   return {RunStatus::done, summary};

@@ -4,6 +4,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <tuple>
 
 #include "sim/lees_edwards_box.hpp"
 #include "sim/preparation.hpp"
@@ -171,44 +172,72 @@ nlohmann::json Sampler::observables(const Parameters& p, const Derived& d, doubl
   return j;
 }
 
-double Sampler::worst_relative_error(const Parameters& p, const Derived& d, double V) const {
-  const Ratios r = ratios_of(p, d, V);
-  // The headline observables P*, η*, T, Z, collision rate (T* and the other ratios follow T, S),
-  // each with the Γ-method τ_int of a prefix (of the linearised series for the ratios, whose
-  // error is that series' to first order) and the prefix's reported relative error.
-  struct Headline {
-    std::size_t n;
-    std::function<double(std::size_t)> tau, rel_err;
-  };
-  std::vector<Headline> headlines;
+namespace {
+
+/// A headline observable as the adaptive stop and the summary's resolution see it: its series
+/// length, the Γ-method τ_int of a prefix of k entries (of the linearised series for the ratios,
+/// whose error is that series' to first order) and the prefix's reported relative error.
+struct Headline {
+  std::string name;
+  std::size_t n;
+  std::function<double(std::size_t)> tau, rel_err;
+};
+
+/// The headline observables P*, η*, T, Z, collision rate that `measure` asks for (T* and the
+/// other ratios follow T, S). The functions read the sampler's series: valid while it lives.
+std::vector<Headline> headlines_of(const Sampler& sm, const Ratios& r) {
+  std::vector<Headline> out;
   auto head = [](const Series& s, std::size_t k) {
     return std::vector<double>(s.values.begin(), s.values.begin() + static_cast<long>(k));
   };
   auto rel = [](const MeanError& m) {
     return m.mean != 0 ? std::abs(m.err / m.mean) : std::numeric_limits<double>::infinity();
   };
-  for (const Series* s : {&T, &Z, &rate}) {
-    const bool on = s == &T ? flags.temperature : (s == &Z ? flags.contacts : flags.collisions);
+  const MeasureFlags& f = sm.flags;
+  for (const auto& [s, on, name] : {std::tuple{&sm.T, f.temperature, "T"}, std::tuple{&sm.Z, f.contacts, "Z"},
+                                    std::tuple{&sm.rate, f.collisions, "collision_rate"}})
     if (on && !s->values.empty())
-      headlines.push_back({s->values.size(), [s](std::size_t k) { return gamma_tau_int(s->values, k); },
-                           [&, s](std::size_t k) { return rel(blocking_error(head(*s, k))); }});
-  }
-  auto ratio = [&](const Series* a, std::function<double(const std::vector<double>&)> f) {
-    headlines.push_back({a->values.size(),
-                         [&, a, f](std::size_t k) {
-                           const auto ak = head(*a, k), Tk = head(T, k);
-                           const std::vector<double> z = linearised({&ak, &Tk}, f);
-                           return gamma_tau_int(z, z.size());
-                         },
-                         [&, a, f](std::size_t k) {
-                           const auto ak = head(*a, k), Tk = head(T, k);
-                           return rel(ratio_error({&ak, &Tk}, f));
-                         }});
+      out.push_back({name, s->values.size(), [s](std::size_t k) { return gamma_tau_int(s->values, k); },
+                     [s, head, rel](std::size_t k) { return rel(blocking_error(head(*s, k))); }});
+  auto ratio = [&](const char* name, const Series* a, std::function<double(const std::vector<double>&)> of) {
+    const Series* T = &sm.T;
+    out.push_back({name, a->values.size(),
+                   [a, T, of, head](std::size_t k) {
+                     const auto ak = head(*a, k), Tk = head(*T, k);
+                     const std::vector<double> z = linearised({&ak, &Tk}, of);
+                     return gamma_tau_int(z, z.size());
+                   },
+                   [a, T, of, head, rel](std::size_t k) {
+                     const auto ak = head(*a, k), Tk = head(*T, k);
+                     return rel(ratio_error({&ak, &Tk}, of));
+                   }});
   };
-  if (flags.stress && !P.values.empty()) {
-    ratio(&P, [&](const std::vector<double>& m) { return r.P_star(m); });
-    ratio(&S, [&](const std::vector<double>& m) { return r.eta_star(m); });
+  if (f.stress && !sm.P.values.empty()) {
+    ratio("P_star", &sm.P, [r](const std::vector<double>& m) { return r.P_star(m); });
+    ratio("eta_star", &sm.S, [r](const std::vector<double>& m) { return r.eta_star(m); });
   }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json Sampler::resolution(const Parameters& p, const Derived& d, double V) const {
+  nlohmann::json j = nlohmann::json::object();
+  for (const Headline& h : headlines_of(*this, ratios_of(p, d, V))) {
+    const double tau = h.tau(h.n);
+    const double span = std::isfinite(tau) && tau > 0 ? static_cast<double>(h.n) / tau : 0.0;
+    const bool ok = resolved(h.n, h.tau);
+    for (const std::string& name : h.name == "T" ? std::vector<std::string>{"T", "T_star"}
+                                                 : std::vector<std::string>{h.name}) {
+      j[name + "_correlation_times"] = span;
+      j[name + "_err_resolved"] = ok;
+    }
+  }
+  return j;
+}
+
+double Sampler::worst_relative_error(const Parameters& p, const Derived& d, double V) const {
+  const std::vector<Headline> headlines = headlines_of(*this, ratios_of(p, d, V));
   // The span tests first: they cost O(n) each, the errors (blocking, jackknife) several times
   // that, and while any series is unresolved (most looks at mono) no error is needed.
   for (const Headline& h : headlines)

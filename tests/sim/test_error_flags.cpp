@@ -47,6 +47,10 @@ TEST(ErrorFlags, AdaptiveStopNeverStopsOnASeriesOfAFewCorrelationTimes) {
   for (const double target : {0.05, 0.2}) {
     const nlohmann::json s = mono({{"strain_sample", 0.5}, {"strain_max", 2}, {"target_rel_error", target}});
     EXPECT_NEAR(s["strain_sampled"].get<double>(), 2.0, 1e-3) << target;
+    // The summary says why: T's series spans fewer than 30 of its τ_int (a strain of 2 against
+    // τ_int ~1.5–4: at most a few), the same test the stop applied.
+    EXPECT_FALSE(s["T_err_resolved"].get<bool>()) << target;
+    EXPECT_LT(s["T_correlation_times"].get<double>(), 30) << target;
   }
 }
 
@@ -62,4 +66,24 @@ TEST(ErrorFlags, AdaptiveStopFiresWhereCorrelationsAreShort) {
   const double sampled = s["strain_sampled"].get<double>();
   EXPECT_LT(sampled, 40 - 1e-3);
   for (const char* o : headline) EXPECT_LE(std::abs(s[o]["err"].get<double>() / s[o]["mean"].get<double>()), 1.3 * 0.03) << o;
+  // A stop needs every headline series resolved, and the summary's flags read the same series
+  // with the same rule: all true, each spanning ≥ 30 of its τ_int.
+  for (const char* o : headline) {
+    EXPECT_TRUE(s[std::string(o) + "_err_resolved"].get<bool>()) << o;
+    EXPECT_GE(s[std::string(o) + "_correlation_times"].get<double>(), 30) << o;
+  }
+}
+
+// Every headline observable (and T*, which is T's series) carries its span and resolved flag;
+// observables not measured carry none.
+TEST(ErrorFlags, HeadlinesCarryTheirResolutionOnlyWhenMeasured) {
+  const nlohmann::json s = mono({{"strain_sample", 1}});
+  for (const char* o : {"P_star", "eta_star", "T", "T_star", "Z", "collision_rate"}) {
+    ASSERT_TRUE(s.contains(std::string(o) + "_err_resolved")) << o;
+    EXPECT_GE(s[std::string(o) + "_correlation_times"].get<double>(), 0) << o;
+  }
+  EXPECT_EQ(s["T_correlation_times"], s["T_star_correlation_times"]);
+  const nlohmann::json t = mono({{"strain_sample", 1}, {"measure", {"temperature"}}});
+  EXPECT_TRUE(t.contains("T_err_resolved"));
+  for (const char* o : {"P_star", "eta_star", "Z", "collision_rate"}) EXPECT_FALSE(t.contains(std::string(o) + "_err_resolved")) << o;
 }

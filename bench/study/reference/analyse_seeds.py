@@ -21,7 +21,7 @@ share cancels): mean over seeds, its standard error from the spread of the diffe
 (dof = n - 1) and a 95 % interval (Student t), plus chi^2 of the differences against their
 propagated bars; the mean wall_s per run at each dt and the ratio, per source table; and, for runs whose
 workspace is given, how many flag each observable's error converged (`<obs>_err_converged`
-in runs/<id>/summary.json).
+in runs/<id>/summary.json) and resolved (`<obs>_err_resolved`, with `<obs>_correlation_times`).
 Usage: python3 bench/study/reference/analyse_seeds.py TABLE.csv [TABLE.csv ...] [--workspace WS ...]
            [--dispersity mono|bi] [--phi PHI] [--e E] [--N N] [--tau_c TAU_C]
 e.g. bi phi 0.80 at N = 20000:
@@ -142,13 +142,17 @@ def main():
         r = runs[(dt, s)]
         return float(r[obs]), float(r[obs + "_err"])
 
-    def flag(r, obs):
+    def summary_key(r, key):
         for ws in args.workspace:
             p = os.path.join(ws, "runs", r["id"], "summary.json")
             if os.path.exists(p):
                 with open(p) as f:
-                    return bool(json.load(f).get(obs + "_err_converged", False))
+                    return json.load(f).get(key)
         return None
+
+    def flag(r, obs):
+        x = summary_key(r, obs + "_err_converged")
+        return None if x is None else bool(x)
 
     print(f"State point {describe(state)}; strain {any_r['strain_equil']} + {any_r['strain_sample']}, "
           f"skin {any_r['skin']}, calibration {any_r['restitution_calibration']}, threads {any_r['threads']}; "
@@ -253,6 +257,22 @@ def main():
         unknown = [s for s in seeds if flag(runs[(dt, s)], OBS[0]) is None]
         print(f"- dt {dt:g}: " + ("; ".join(parts) if parts else "no flags") +
               (f"; not available for seeds {', '.join(map(str, unknown))} (workspace gone)" if unknown else ""))
+    # The Γ-method span and resolved flag (`<obs>_err_resolved`, `<obs>_correlation_times`; runs
+    # of the engine since they were added, absent before).
+    print()
+    print("## Resolution (`<obs>_err_resolved`: >= 30 Gamma-method tau_int at every prefix; "
+          "`<obs>_correlation_times` = n / tau_int)")
+    print()
+    for dt in dts:
+        parts = []
+        for obs in OBS:
+            res = [(s, summary_key(runs[(dt, s)], obs + "_err_resolved"),
+                    summary_key(runs[(dt, s)], obs + "_correlation_times")) for s in seeds]
+            known = [(s, bool(x), c) for s, x, c in res if x is not None]
+            if known:
+                parts.append(f"{obs} {sum(x for _, x, _ in known)} of {len(known)} resolved, spans " +
+                             ", ".join(f"{c:.0f}" for _, _, c in known))
+        print(f"- dt {dt:g}: " + ("; ".join(parts) if parts else "no resolution recorded"))
 
 
 if __name__ == "__main__":
