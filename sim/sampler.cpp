@@ -223,10 +223,19 @@ std::vector<Headline> headlines_of(const Sampler& sm, const Ratios& r) {
 
 nlohmann::json Sampler::resolution(const Parameters& p, const Derived& d, double V) const {
   nlohmann::json j = nlohmann::json::object();
-  for (const Headline& h : headlines_of(*this, ratios_of(p, d, V))) {
+  const std::vector<Headline> headlines = headlines_of(*this, ratios_of(p, d, V));
+  // A ratio with ⟨T⟩ in it (P*, η*) is resolved only with T: its linearised series carries T's
+  // slow mode at a small weight that the Γ window closes before (mono φ 0.50, N = 20000,
+  // strain 64: P* spans ~75000 of its τ_int, T ~25, and P*'s bars are 1.8× small, following T),
+  // and the stop, which needs every headline, never accepts one without the other either.
+  bool T_resolved = true;
+  for (const Headline& h : headlines)
+    if (h.name == "T") T_resolved = resolved(h.n, h.tau);
+  for (const Headline& h : headlines) {
     const double tau = h.tau(h.n);
     const double span = std::isfinite(tau) && tau > 0 ? static_cast<double>(h.n) / tau : 0.0;
-    const bool ok = resolved(h.n, h.tau);
+    const bool with_T = h.name == "P_star" || h.name == "eta_star";
+    const bool ok = resolved(h.n, h.tau) && (!with_T || T_resolved);
     for (const std::string& name : h.name == "T" ? std::vector<std::string>{"T", "T_star"}
                                                  : std::vector<std::string>{h.name}) {
       j[name + "_correlation_times"] = span;

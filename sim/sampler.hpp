@@ -51,8 +51,9 @@ struct Sampler {
   /// Per headline observable (P*, η*, T and T*, Z, collision rate; only those measured) the
   /// Γ-method span of its series, `<name>_correlation_times` = n / τ_int (0 when τ_int is not
   /// finite: the series is shorter than its correlations), and `<name>_err_resolved`, the
-  /// adaptive stop's test (≥ 30 τ_int at every prefix n/2 … n, τ_int not growing): whether the
-  /// run is long enough for its own error bar to be trusted (README "Are the error bars right?").
+  /// adaptive stop's test (≥ 30 τ_int at every prefix n/2 … n, τ_int not growing), for P* and
+  /// η* T's as well (their means are ratios with ⟨T⟩): whether the run is long enough for its
+  /// own error bar to be trusted (README "Are the error bars right?").
   nlohmann::json resolution(const Parameters& p, const Derived& d, double V) const;
   /// Largest relative error among the requested headline observables as the adaptive stop sees
   /// it (projected_relative_error once every series is resolved, block_average.hpp); +inf while

@@ -51,6 +51,11 @@ TEST(ErrorFlags, AdaptiveStopNeverStopsOnASeriesOfAFewCorrelationTimes) {
     // τ_int ~1.5–4: at most a few), the same test the stop applied.
     EXPECT_FALSE(s["T_err_resolved"].get<bool>()) << target;
     EXPECT_LT(s["T_correlation_times"].get<double>(), 30) << target;
+    // P* and η* are ratios with ⟨T⟩: however many of their own τ_int they span (thousands
+    // here), they are not resolved without T.
+    EXPECT_GE(s["P_star_correlation_times"].get<double>(), 30) << target;
+    EXPECT_FALSE(s["P_star_err_resolved"].get<bool>()) << target;
+    EXPECT_FALSE(s["eta_star_err_resolved"].get<bool>()) << target;
   }
 }
 
