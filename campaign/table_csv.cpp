@@ -80,6 +80,11 @@ std::vector<const RunRecord*> done_rows(const WorkspaceReader& ws, const std::ve
 namespace {
 const std::vector<std::string> trailing = {"zeta", "t_c", "gamma_dot", "steps", "strain", "wall_s",
                                            "cpu_s", "particle_steps_per_s"};
+/// After the fixed columns (so that no column moves): whether each headline's bar is one its
+/// run can vouch for (the summary's `<name>_err_resolved`; empty when not measured or before
+/// the engine reported it).
+const std::vector<std::string> resolved_flags = {"P_star_err_resolved", "eta_star_err_resolved", "T_err_resolved",
+                                                 "T_star_err_resolved", "Z_err_resolved", "collision_rate_err_resolved"};
 }  // namespace
 
 std::string table_csv(const WorkspaceReader& ws, const std::string& campaign_name) {
@@ -92,6 +97,7 @@ std::string table_csv(const WorkspaceReader& ws, const std::string& campaign_nam
     header.push_back(o + "_err");
   }
   header.insert(header.end(), trailing.begin(), trailing.end());
+  header.insert(header.end(), resolved_flags.begin(), resolved_flags.end());
   std::string out = fmt::format("{}\n", fmt::join(header, ","));
 
   const auto runs = ws.runs();
@@ -105,6 +111,7 @@ std::string table_csv(const WorkspaceReader& ws, const std::string& campaign_nam
       cells.push_back(has && s[o].contains("err") ? cell(s[o]["err"]) : "");
     }
     for (const auto& t : trailing) cells.push_back(r->summary.contains(t) ? cell(r->summary[t]) : "");
+    for (const auto& f : resolved_flags) cells.push_back(r->summary.contains(f) ? cell(r->summary[f]) : "");
     out += fmt::format("{}\n", fmt::join(cells, ","));
   }
   return out;

@@ -187,7 +187,8 @@ TEST(Table, ColumnsOfTheSchemaAndOneRowPerDoneRun) {
                                   {"P_star", {{"mean", 12.5}, {"err", 0.25}}},
                                   {"Z", {{"mean", 3.0000000000000004}, {"err", 1e-20}}},
                                   {"zeta", 0.1}, {"t_c", 2.2}, {"gamma_dot", 5e-4}, {"steps", 1000},
-                                  {"strain", 7.0}, {"wall_s", 1.5}, {"cpu_s", 1.25}, {"particle_steps_per_s", 2.5e6}};
+                                  {"strain", 7.0}, {"wall_s", 1.5}, {"cpu_s", 1.25}, {"particle_steps_per_s", 2.5e6},
+                                  {"P_star_err_resolved", true}, {"Z_err_resolved", false}};
   make_done(layout::run_dir(ws, cs[0].runs[1].id), summary);  // phi 0.81, shared with "other"
   make_done(layout::run_dir(ws, cs[0].runs[2].id), summary);
   const std::string csv = table_csv(WorkspaceReader(ws));
@@ -204,11 +205,13 @@ TEST(Table, ColumnsOfTheSchemaAndOneRowPerDoneRun) {
             "pressure_err,shear_stress,shear_stress_err,viscosity,viscosity_err,omega,omega_err,collision_rate,"
             "collision_rate_err,tau_E_star,tau_E_star_err,tau_cE_star,tau_cE_star_err,tau_omega_star,"
             "tau_omega_star_err,tau_c_omega_star,tau_c_omega_star_err,mean_flow_energy_ratio,"
-            "mean_flow_energy_ratio_err,zeta,t_c,gamma_dot,steps,strain,wall_s,cpu_s,particle_steps_per_s");
+            "mean_flow_energy_ratio_err,zeta,t_c,gamma_dot,steps,strain,wall_s,cpu_s,particle_steps_per_s,"
+            "P_star_err_resolved,eta_star_err_resolved,T_err_resolved,T_star_err_resolved,Z_err_resolved,"
+            "collision_rate_err_resolved");
   EXPECT_EQ(row1, cs[0].runs[1].id +
                       ",four,32,0.81,0.9,0.00111,bi,0.5,0.8,0.2,0.2,none,1,1,auto,2,5,50,0,10,"
                       "stress;temperature;contacts;collisions,,12.5,0.25,,,,,,,3.0000000000000004,1e-20,,,,,,,,,,,,,,,,"
-                      ",,,,,0.1,2.2,0.0005,1000,7,1.5,1.25,2500000");
+                      ",,,,,0.1,2.2,0.0005,1000,7,1.5,1.25,2500000,true,,,,false,");
   EXPECT_EQ(row2.substr(0, 16), cs[0].runs[2].id);
   // --campaign: only that campaign's runs, and the column says its name.
   const std::string only = table_csv(WorkspaceReader(ws), "other");
