@@ -64,6 +64,7 @@ std::string table_by_point_csv(const WorkspaceReader& ws, const std::string& cam
     header.push_back(o + "_chi2_dof");
   }
   header.insert(header.end(), {"strain", "wall_s", "cpu_s"});
+  for (const auto& h : resolved_headlines()) header.push_back(h + "_resolved_runs");
   std::string out = fmt::format("{}\n", fmt::join(header, ","));
 
   // State points in order of their first run.
@@ -113,6 +114,15 @@ std::string table_by_point_csv(const WorkspaceReader& ws, const std::string& cam
     cells.push_back(cell(strain));
     cells.push_back(cell(wall));
     cells.push_back(all_cpu ? cell(cpu) : "");
+    // How many of the point's runs vouch for their own bar (empty when none reports the flag):
+    // where all do, the combined error is the bars' (README "Are the error bars right?").
+    for (const auto& h : resolved_headlines()) {
+      int reported = 0, resolved = 0;
+      for (const RunRecord* r : point)
+        if (const auto it = r->summary.find(h + "_err_resolved"); it != r->summary.end() && it->is_boolean())
+          ++reported, resolved += it->get<bool>() ? 1 : 0;
+      cells.push_back(reported ? fmt::format("{}", resolved) : "");
+    }
     out += fmt::format("{}\n", fmt::join(cells, ","));
   }
   return out;

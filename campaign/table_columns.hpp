@@ -13,6 +13,9 @@ namespace jamflow::campaign::table_columns {
 
 /// The observables of DESIGN.md §6 in table order (each with its `_err` column).
 const std::vector<std::string>& observables();
+/// The headline observables whose runs report `<name>_err_resolved` (the engine's summary), in
+/// the order of their columns after the fixed ones.
+const std::vector<std::string>& resolved_headlines();
 /// Every parameter key in the order of sim::parameter_keys(), `predecessor` included.
 std::vector<std::string> parameters();
 /// A CSV field, quoted when it must be.

@@ -21,6 +21,11 @@ const std::vector<std::string>& observables() {
   return names;
 }
 
+const std::vector<std::string>& resolved_headlines() {
+  static const std::vector<std::string> names = {"P_star", "eta_star", "T", "T_star", "Z", "collision_rate"};
+  return names;
+}
+
 std::vector<std::string> parameters() {
   std::vector<std::string> keys = sim::parameter_keys();
   if (std::find(keys.begin(), keys.end(), "predecessor") == keys.end()) keys.push_back("predecessor");
@@ -80,11 +85,6 @@ std::vector<const RunRecord*> done_rows(const WorkspaceReader& ws, const std::ve
 namespace {
 const std::vector<std::string> trailing = {"zeta", "t_c", "gamma_dot", "steps", "strain", "wall_s",
                                            "cpu_s", "particle_steps_per_s"};
-/// After the fixed columns (so that no column moves): whether each headline's bar is one its
-/// run can vouch for (the summary's `<name>_err_resolved`; empty when not measured or before
-/// the engine reported it).
-const std::vector<std::string> resolved_flags = {"P_star_err_resolved", "eta_star_err_resolved", "T_err_resolved",
-                                                 "T_star_err_resolved", "Z_err_resolved", "collision_rate_err_resolved"};
 }  // namespace
 
 std::string table_csv(const WorkspaceReader& ws, const std::string& campaign_name) {
@@ -97,7 +97,9 @@ std::string table_csv(const WorkspaceReader& ws, const std::string& campaign_nam
     header.push_back(o + "_err");
   }
   header.insert(header.end(), trailing.begin(), trailing.end());
-  header.insert(header.end(), resolved_flags.begin(), resolved_flags.end());
+  // After the fixed columns (so that no column moves): whether each headline's bar is one its
+  // run can vouch for (empty when not measured, or made before the engine reported it).
+  for (const auto& h : resolved_headlines()) header.push_back(h + "_err_resolved");
   std::string out = fmt::format("{}\n", fmt::join(header, ","));
 
   const auto runs = ws.runs();
@@ -111,7 +113,10 @@ std::string table_csv(const WorkspaceReader& ws, const std::string& campaign_nam
       cells.push_back(has && s[o].contains("err") ? cell(s[o]["err"]) : "");
     }
     for (const auto& t : trailing) cells.push_back(r->summary.contains(t) ? cell(r->summary[t]) : "");
-    for (const auto& f : resolved_flags) cells.push_back(r->summary.contains(f) ? cell(r->summary[f]) : "");
+    for (const auto& h : resolved_headlines()) {
+      const std::string f = h + "_err_resolved";
+      cells.push_back(r->summary.contains(f) ? cell(r->summary[f]) : "");
+    }
     out += fmt::format("{}\n", fmt::join(cells, ","));
   }
   return out;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <optional>
+
 #include "campaign/atomic_file.hpp"
 #include "campaign/campaign.hpp"
 #include "campaign/index_line.hpp"
@@ -233,15 +235,17 @@ TEST(Table, ByPointCombinesTheSeedsWithTheLargerOfBarsAndScatter) {
   };
   // phi 0.80: P* 10 ± 0.1 and 11 ± 0.1 (the scatter wins: SE 0.5 against √0.02/2; χ²/dof 50),
   // eta* 5 ± 1 and 5.1 ± 1 (the bars win: √2/2 against SE 0.05; χ²/dof 0.005), Z on seed 1 only.
-  auto summary = [](double P, double eta, bool z) {
+  // P*'s bar resolved in seed 1 only; the phi 0.81 run predates the flags.
+  auto summary = [](double P, double eta, bool z, std::optional<bool> resolved) {
     nlohmann::json s = {{"status", "done"}, {"P_star", {{"mean", P}, {"err", 0.1}}},
                         {"eta_star", {{"mean", eta}, {"err", 1.0}}}, {"strain", 8.0}, {"wall_s", 2.0}, {"cpu_s", 1.5}};
     if (z) s["Z"] = {{"mean", 0.2}, {"err", 0.01}};
+    if (resolved) s["P_star_err_resolved"] = *resolved, s["eta_star_err_resolved"] = true;
     return s;
   };
-  make_done(layout::run_dir(ws, run_of(0.80, 1)), summary(10, 5, true));
-  make_done(layout::run_dir(ws, run_of(0.80, 2)), summary(11, 5.1, false));
-  make_done(layout::run_dir(ws, run_of(0.81, 2)), summary(12, 6, false));  // its seed 1 is not done
+  make_done(layout::run_dir(ws, run_of(0.80, 1)), summary(10, 5, true, true));
+  make_done(layout::run_dir(ws, run_of(0.80, 2)), summary(11, 5.1, false, false));
+  make_done(layout::run_dir(ws, run_of(0.81, 2)), summary(12, 6, false, std::nullopt));  // its seed 1 is not done
   std::istringstream lines(table_by_point_csv(WorkspaceReader(ws), "seeds"));
   std::string header_line, line;
   std::getline(lines, header_line);
@@ -279,6 +283,10 @@ TEST(Table, ByPointCombinesTheSeedsWithTheLargerOfBarsAndScatter) {
   EXPECT_EQ(at(1, "seeds"), "2");
   EXPECT_EQ(at(1, "phi"), "0.81");
   EXPECT_EQ(at(1, "P_star_err"), "0.1");
+  EXPECT_EQ(at(0, "P_star_resolved_runs"), "1");
+  EXPECT_EQ(at(0, "eta_star_resolved_runs"), "2");
+  EXPECT_EQ(at(0, "T_resolved_runs"), "");  // no run reports it
+  EXPECT_EQ(at(1, "P_star_resolved_runs"), "");
 }
 
 TEST(Table, ByPointJoinsTheSeedsOfAContinuationChain) {
