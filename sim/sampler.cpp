@@ -227,10 +227,11 @@ nlohmann::json Sampler::resolution(const Parameters& p, const Derived& d, double
   // A ratio with ⟨T⟩ in it (P*, η*) is resolved only with T: its linearised series carries T's
   // slow mode at a small weight that the Γ window closes before (mono φ 0.50, N = 20000,
   // strain 64: P* spans ~75000 of its τ_int, T ~25, and P*'s bars are 1.8× small, following T),
-  // and the stop, which needs every headline, never accepts one without the other either.
-  bool T_resolved = true;
-  for (const Headline& h : headlines)
-    if (h.name == "T") T_resolved = resolved(h.n, h.tau);
+  // T's series is there whenever stress is measured, a headline or not (measure without
+  // `temperature`); with it measured, the stop, which needs every headline, never accepts one
+  // without the other either.
+  const bool T_resolved =
+      T.values.empty() || resolved(T.values.size(), [this](std::size_t k) { return gamma_tau_int(T.values, k); });
   for (const Headline& h : headlines) {
     const double tau = h.tau(h.n);
     const double span = std::isfinite(tau) && tau > 0 ? static_cast<double>(h.n) / tau : 0.0;

@@ -88,6 +88,12 @@ TEST(ErrorFlags, HeadlinesCarryTheirResolutionOnlyWhenMeasured) {
     EXPECT_GE(s[std::string(o) + "_correlation_times"].get<double>(), 0) << o;
   }
   EXPECT_EQ(s["T_correlation_times"], s["T_star_correlation_times"]);
+  // Stress without `temperature`: no T headline, yet P* is a ratio with ⟨T⟩ and stays
+  // unresolved while T's (unreported) series is.
+  const nlohmann::json st = mono({{"strain_sample", 1}, {"measure", {"stress"}}});
+  EXPECT_FALSE(st.contains("T_err_resolved"));
+  EXPECT_GE(st["P_star_correlation_times"].get<double>(), 30);
+  EXPECT_FALSE(st["P_star_err_resolved"].get<bool>());
   const nlohmann::json t = mono({{"strain_sample", 1}, {"measure", {"temperature"}}});
   EXPECT_TRUE(t.contains("T_err_resolved"));
   for (const char* o : {"P_star", "eta_star", "Z", "collision_rate"}) EXPECT_FALSE(t.contains(std::string(o) + "_err_resolved")) << o;
