@@ -178,9 +178,11 @@ namespace {
 /// length, the Γ-method τ_int of a prefix of k entries (of the linearised series for the ratios,
 /// whose error is that series' to first order) and the prefix's reported relative error.
 struct Headline {
-  std::string name;
+  std::vector<std::string> names;  ///< the summary's names for it (T: T and T*)
   std::size_t n;
   std::function<double(std::size_t)> tau, rel_err;
+  bool ratio_with_T = false;       ///< a ratio of means with ⟨T⟩ (P*, η*)
+  const Series* series = nullptr;  ///< the series itself, for a plain mean (T, Z, rate)
 };
 
 /// The headline observables P*, η*, T, Z, collision rate that `measure` asks for (T* and the
@@ -194,14 +196,16 @@ std::vector<Headline> headlines_of(const Sampler& sm, const Ratios& r) {
     return m.mean != 0 ? std::abs(m.err / m.mean) : std::numeric_limits<double>::infinity();
   };
   const MeasureFlags& f = sm.flags;
-  for (const auto& [s, on, name] : {std::tuple{&sm.T, f.temperature, "T"}, std::tuple{&sm.Z, f.contacts, "Z"},
-                                    std::tuple{&sm.rate, f.collisions, "collision_rate"}})
+  using Names = std::vector<std::string>;
+  for (const auto& [s, on, names] : {std::tuple{&sm.T, f.temperature, Names{"T", "T_star"}},
+                                     std::tuple{&sm.Z, f.contacts, Names{"Z"}},
+                                     std::tuple{&sm.rate, f.collisions, Names{"collision_rate"}}})
     if (on && !s->values.empty())
-      out.push_back({name, s->values.size(), [s](std::size_t k) { return gamma_tau_int(s->values, k); },
-                     [s, head, rel](std::size_t k) { return rel(blocking_error(head(*s, k))); }});
+      out.push_back({names, s->values.size(), [s](std::size_t k) { return gamma_tau_int(s->values, k); },
+                     [s, head, rel](std::size_t k) { return rel(blocking_error(head(*s, k))); }, false, s});
   auto ratio = [&](const char* name, const Series* a, std::function<double(const std::vector<double>&)> of) {
     const Series* T = &sm.T;
-    out.push_back({name, a->values.size(),
+    out.push_back({{name}, a->values.size(),
                    [a, T, of, head](std::size_t k) {
                      const auto ak = head(*a, k), Tk = head(*T, k);
                      const std::vector<double> z = linearised({&ak, &Tk}, of);
@@ -210,7 +214,8 @@ std::vector<Headline> headlines_of(const Sampler& sm, const Ratios& r) {
                    [a, T, of, head, rel](std::size_t k) {
                      const auto ak = head(*a, k), Tk = head(*T, k);
                      return rel(ratio_error({&ak, &Tk}, of));
-                   }});
+                   },
+                   true});
   };
   if (f.stress && !sm.P.values.empty()) {
     ratio("P_star", &sm.P, [r](const std::vector<double>& m) { return r.P_star(m); });
@@ -223,22 +228,18 @@ std::vector<Headline> headlines_of(const Sampler& sm, const Ratios& r) {
 
 nlohmann::json Sampler::resolution(const Parameters& p, const Derived& d, double V) const {
   nlohmann::json j = nlohmann::json::object();
-  const std::vector<Headline> headlines = headlines_of(*this, ratios_of(p, d, V));
   // A ratio with ⟨T⟩ in it (P*, η*) is resolved only with T: its linearised series carries T's
   // slow mode at a small weight that the Γ window closes before (mono φ 0.50, N = 20000,
-  // strain 64: P* spans ~75000 of its τ_int, T ~25, and P*'s bars are 1.8× small, following T),
-  // T's series is there whenever stress is measured, a headline or not (measure without
-  // `temperature`); with it measured, the stop, which needs every headline, never accepts one
-  // without the other either.
+  // strain 64: P* spans ~75000 of its τ_int, T ~25, and P*'s bars are 1.8× small, following
+  // T). T's series is kept whenever stress is measured, a headline or not (`measure` without
+  // `temperature`), so it is judged here once, for T itself and for the ratios.
   const bool T_resolved =
       T.values.empty() || resolved(T.values.size(), [this](std::size_t k) { return gamma_tau_int(T.values, k); });
-  for (const Headline& h : headlines) {
+  for (const Headline& h : headlines_of(*this, ratios_of(p, d, V))) {
     const double tau = h.tau(h.n);
     const double span = std::isfinite(tau) && tau > 0 ? static_cast<double>(h.n) / tau : 0.0;
-    const bool with_T = h.name == "P_star" || h.name == "eta_star";
-    const bool ok = resolved(h.n, h.tau) && (!with_T || T_resolved);
-    for (const std::string& name : h.name == "T" ? std::vector<std::string>{"T", "T_star"}
-                                                 : std::vector<std::string>{h.name}) {
+    const bool ok = h.series == &T ? T_resolved : resolved(h.n, h.tau) && (!h.ratio_with_T || T_resolved);
+    for (const std::string& name : h.names) {
       j[name + "_correlation_times"] = span;
       j[name + "_err_resolved"] = ok;
     }
