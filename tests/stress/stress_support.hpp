@@ -91,6 +91,40 @@ inline FinalState read_final_state(const fs::path& result) {
   return s;
 }
 
+inline void write_attr(hid_t obj, const char* name, double v) {
+  hid_t sp = H5Screate(H5S_SCALAR);
+  hid_t a = H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
+  H5Aclose(a);
+  H5Sclose(sp);
+}
+
+inline void write_doubles(hid_t g, const char* name, const std::vector<double>& v) {
+  const hsize_t n = v.size();
+  hid_t sp = H5Screate_simple(1, &n, nullptr);
+  hid_t d = H5Dcreate2(g, name, H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Dclose(d);
+  H5Sclose(sp);
+}
+
+/// A hand-built start in the documented final_state layout, for a continuation run
+/// (RunOptions::files.initial_state): the engine takes it as it is, without overlap removal.
+inline void write_initial_state(const fs::path& path, const FinalState& s) {
+  hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  hid_t g = H5Gcreate2(f, "final_state", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  write_attr(g, "L", s.L);
+  write_attr(g, "offset", s.offset);
+  write_attr(g, "gamma_dot", s.gamma_dot);
+  write_doubles(g, "x", s.x);
+  write_doubles(g, "y", s.y);
+  write_doubles(g, "vx", s.vx);
+  write_doubles(g, "vy", s.vy);
+  write_doubles(g, "diameter", s.diameter);
+  H5Gclose(g);
+  H5Fclose(f);
+}
+
 /// A run with a result file, so the final state can be inspected.
 struct Case {
   Parameters p;
@@ -100,12 +134,17 @@ struct Case {
   double seconds = 0;
 };
 
-inline Case run_case(const json& j) {
+/// `start`, when given, is the run's initial state (a continuation start, no preparation).
+inline Case run_case(const json& j, const FinalState* start = nullptr) {
   Case c;
   c.p = parameters_from_json(j);
   c.d = derive(c.p);
   TempDir dir;
   RunOptions o;
+  if (start) {
+    o.files.initial_state = dir.path / "start.h5";
+    write_initial_state(o.files.initial_state, *start);
+  }
   o.files.result = dir.path / "result.h5";
   o.checkpoint_interval_s = 1e9;
   c.out = run(c.p, o);
@@ -120,13 +159,21 @@ inline double mean_of(const json& s, const std::string& name) {
   return s[name]["mean"].get<double>();
 }
 
-/// The summary's strain is γ̇ Δt × steps (the Lees–Edwards clock): same to round-off.
-inline void expect_strain_consistent(const Case& c) {
+/// The run ran as long as it was asked, and no longer: every case has a step cap. A done
+/// fixed-strain run ends within a step of strain_equil + strain_sample for each of its two
+/// stages (each rounds its strain up to whole steps), an adaptive one at most at strain_equil +
+/// strain_max; a failed run never beyond that. (The summary's strain is its steps × γ̇Δt, so
+/// checking one against the other would test nothing; this checks both against the request.)
+inline void expect_strain_as_asked(const Case& c) {
   const auto& s = c.out.summary;
-  const long long steps = s.at("steps").get<long long>();
   const double strain = s.at("strain").get<double>();
-  const double expected = c.d.gamma_dot * c.p.dt * static_cast<double>(steps);
-  EXPECT_NEAR(strain, expected, 1e-12 * std::max(1.0, expected)) << s.dump();
+  const double per_step = c.d.gamma_dot * c.p.dt;
+  const double asked = c.p.strain_equil + (c.p.target_rel_error > 0 ? c.p.strain_max : c.p.strain_sample);
+  EXPECT_LE(strain, asked + 2 * per_step * (1 + 1e-9)) << "ran beyond the request: " << s.dump();
+  EXPECT_LE(s.at("steps").get<long long>(), static_cast<long long>(asked / per_step) + 2) << s.dump();
+  if (c.out.status == RunStatus::done && c.p.target_rel_error == 0) {
+    EXPECT_GE(strain, asked - 1e-9 * asked) << "stopped short of the request: " << s.dump();
+  }
 }
 
 /// A done run: every observable printed, mean and error finite, errors non-negative,
@@ -137,7 +184,7 @@ inline void expect_done_and_sensible(const Case& c) {
   ASSERT_EQ(s.at("status"), "done");
   EXPECT_FALSE(s.contains("failure"));
   EXPECT_GT(s.at("steps").get<long long>(), 0);
-  expect_strain_consistent(c);
+  expect_strain_as_asked(c);
   for (const auto& name : observable_names()) {
     ASSERT_TRUE(s.contains(name)) << name << " missing: " << s.dump();
     ASSERT_TRUE(s[name]["mean"].is_number()) << name << ": " << s[name].dump();
@@ -181,7 +228,7 @@ inline void expect_clean_failure(const Case& c) {
   if (f["quantity"] == "temperature") {
     EXPECT_GT(f["value"].get<double>(), 1.0);
   }
-  expect_strain_consistent(c);
+  expect_strain_as_asked(c);
 }
 
 /// Either outcome is acceptable, but never a silent one: done and sensible, or failed cleanly.

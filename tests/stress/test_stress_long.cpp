@@ -51,6 +51,11 @@ TEST(StressLongSizeRatio, OneToTenLarger) {
                            {"size_ratio", 0.1}, {"strain_equil", 0.5}, {"strain_sample", 1.0}, {"seed", 4}});
   report("size_ratio=0.1, N=2048", c);
   expect_done_or_clean_failure(c);
+  if (c.out.status == RunStatus::done) {
+    // The big disks carry the stress, the small ones rattle: a sheared flow still dissipates.
+    EXPECT_GT(mean_of(c.out.summary, "shear_stress"), 0);
+    expect_vy_momentum_conserved(c);
+  }
 }
 
 TEST(StressLongLeesEdwards, SmallBoxSlowShear) {

@@ -3,6 +3,8 @@
 // Each case either checks finite, physically sensible values (and the conservation laws that
 // hold exactly), or a clean "failed" status with a diagnostic, or a ParameterError naming the key.
 
+#include <random>
+
 #include "stress_support.hpp"
 
 using namespace stress;
@@ -101,9 +103,34 @@ TEST(StressPhi, Dilute_0_05) {
   const Case c = run_case(base({{"N", 64}, {"phi", 0.05}, {"strain_equil", 0.5}, {"strain_sample", 1.0}}));
   report("phi=0.05", c);
   expect_done_and_sensible(c);
-  // A dilute gas: few contacts at any time (Z ≪ 1) and P ≈ nT (P* small, > −1).
+  // A dilute gas: few contacts at any time (Z ≪ 1) and P ≈ nT: P* = P/(nT) − 1 is the
+  // collisional part alone, positive for repulsive disks and small (Enskog: ~0.1; the mono
+  // case below checks the value).
   EXPECT_LT(mean_of(c.out.summary, "Z"), 0.5);
-  EXPECT_GT(mean_of(c.out.summary, "P_star"), -1.0);
+  EXPECT_GT(mean_of(c.out.summary, "P_star"), 0.0);
+  EXPECT_LT(mean_of(c.out.summary, "P_star"), 0.3);
+  expect_vy_momentum_conserved(c);
+}
+
+TEST(StressPhi, DiluteMonoMeetsEnskog) {
+  // The dilute limit against theory: the collisional P* of a sheared dilute gas is the
+  // inelastic Enskog value (1 + e) φ g4(φ) (DESIGN.md §3; Henderson's g2 and its φ³ term),
+  // 0.1030 at φ = 0.05, e = 0.9, lowered by softness by about Z (as in NearRigidLimit). The
+  // tolerance: 3 of the run's errors, plus 5 % for the Enskog closure itself in a gas at
+  // e = 0.9 (non-Gaussian velocities, shear anisotropy).
+  const double phi = 0.05, e = 0.9;
+  const double g2 = (1 - 7 * phi / 16) / ((1 - phi) * (1 - phi));
+  const double g4 = g2 - (phi * phi * phi / 16) / (8 * std::pow(1 - phi, 4));
+  const double enskog = (1 + e) * phi * g4;
+  const Case c = run_case({{"N", 256}, {"phi", phi}, {"dispersity", "mono"}, {"e", e}, {"tau_c", 1.11e-3},
+                           {"strain_equil", 0.5}, {"strain_sample", 4.0}, {"seed", 7}});
+  report("phi=0.05, mono, tau_c=1.11e-3", c);
+  expect_done_and_sensible(c);
+  const double P = mean_of(c.out.summary, "P_star"), dP = c.out.summary["P_star"]["err"].get<double>();
+  const double Z = mean_of(c.out.summary, "Z");
+  std::printf("STRESS dilute Enskog: P* %.4g +- %.2g, Enskog %.4g, (1 - Z) Enskog %.4g\n", P, dP, enskog,
+              enskog * (1 - Z));
+  EXPECT_NEAR(P, enskog * (1 - Z), 3 * dP + 0.05 * enskog);
   expect_vy_momentum_conserved(c);
 }
 
@@ -141,6 +168,110 @@ TEST(StressOverlap, HotDenseStartUpToHalfADiameter) {
                 c.out.summary["failure"]["quantity"] == "temperature")
         << c.out.summary["failure"].dump();
   }
+}
+
+namespace {
+/// N = 64 equal disks (σ = 1) on an 8 × 8 grid at φ = 0.3 (spacing L/8 = 1.62, so no contact)
+/// with peculiar velocities of temperature T0 (a gas: a lattice at rest never collides under
+/// shear), Σ v = 0; then pair k, the two left disks of row k, is pushed together along x to an
+/// overlap of overlaps[k] σ and set at rest. Returns the start and the overlapped ids.
+FinalState grid_with_overlaps(const Derived& d, const std::vector<double>& overlaps, double T0,
+                              std::vector<int>* ids) {
+  FinalState s;
+  s.L = d.L;
+  const double a = d.L / 8;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> gauss(0.0, std::sqrt(T0));
+  for (int r = 0; r < 8; ++r)
+    for (int c = 0; c < 8; ++c) {
+      s.x.push_back((c + 0.5) * a);
+      s.y.push_back((r + 0.5) * a - d.L / 2);
+      s.vx.push_back(gauss(rng));
+      s.vy.push_back(gauss(rng));
+      s.diameter.push_back(1.0);
+    }
+  for (std::size_t k = 0; k < overlaps.size(); ++k) {
+    const int left = static_cast<int>(8 * k), right = left + 1;
+    s.x[right] = s.x[left] + 1.0 - overlaps[k];
+    s.vx[left] = s.vx[right] = s.vy[left] = s.vy[right] = 0;
+    if (ids) ids->insert(ids->end(), {left, right});
+  }
+  double mx = 0, my = 0;
+  for (std::size_t k = 0; k < s.vx.size(); ++k) mx += s.vx[k], my += s.vy[k];
+  for (std::size_t k = 0; k < s.vx.size(); ++k) s.vx[k] -= mx / 64, s.vy[k] -= my / 64;
+  return s;
+}
+
+json overlapped_start() {
+  return {{"N", 64},           {"phi", 0.3},          {"dispersity", "mono"}, {"e", 0.9},
+          {"tau_c", 1e-2},     {"strain_equil", 0.0}, {"strain_sample", 2.0}, {"sample_every", 10},
+          {"seed", 7}};
+}
+
+double largest_overlap(const FinalState& f) {
+  // All pairs, nearest periodic image in x; y distances are small next to L here, and a
+  // Lees–Edwards image pair across y would only shift x by the offset: checked too.
+  double worst = 0;
+  const std::size_t n = f.x.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      for (int iy = -1; iy <= 1; ++iy) {
+        double dy = f.y[j] - f.y[i] + iy * f.L;
+        double dx = f.x[j] - f.x[i] + iy * f.offset;
+        dx -= f.L * std::round(dx / f.L);
+        const double sigma = 0.5 * (f.diameter[i] + f.diameter[j]);
+        worst = std::max(worst, 1.0 - std::hypot(dx, dy) / sigma);
+      }
+  return worst;
+}
+}  // namespace
+
+TEST(StressOverlap, PlacedOverlapsBelowTheBoundArePushedApartAndDissipated) {
+  // Eight pairs at 0.05 … 0.25 σ (under the 0.3 σ failure bound) in a gas at T0 = 1e-4 (the
+  // sheared state's own T here), taken as they are: no overlap removal for a continuation
+  // start. The springs push each pair apart and e = 0.9 dissipates in each later collision
+  // what they stored, Σ k δ²/2 = 0.16, so the run must end done and sensible, every disk out of
+  // the start's overlaps (the gas's own collisions, at relative speeds ~0.02, overlap by ~0.01 σ)
+  // and Σ v_y kept.
+  const Parameters p = parameters_from_json(overlapped_start());
+  const Derived d = derive(p);
+  std::vector<int> ids;
+  const FinalState start = grid_with_overlaps(d, {0.05, 0.10, 0.15, 0.20, 0.25, 0.25, 0.25, 0.25}, 1e-4, &ids);
+  ASSERT_NEAR(largest_overlap(start), 0.25, 1e-12);
+  const Case c = run_case(overlapped_start(), &start);
+  report("placed overlaps 0.05-0.25", c);
+  expect_done_and_sensible(c);
+  expect_vy_momentum_conserved(c);
+  EXPECT_LT(largest_overlap(c.final_state), 0.1) << "the start's overlaps were not pushed apart";
+  // Energy: a disk's kinetic energy, T in 2D, cannot exceed what the springs released per
+  // disk plus what the shear puts in at steady state (the same box prepared as usual, its T
+  // the attractor); 3× that for the fluctuations of 64 disks. A runaway breaks this.
+  const double released = 0.5 * (0.05 * 0.05 + 0.1 * 0.1 + 0.15 * 0.15 + 0.2 * 0.2 + 4 * 0.25 * 0.25) / 64;
+  const Case reference = run_case(overlapped_start());
+  expect_done_and_sensible(reference);
+  const double T = mean_of(c.out.summary, "T"), T_ref = mean_of(reference.out.summary, "T");
+  std::printf("STRESS placed overlaps: T %.4g, prepared start %.4g, released energy per disk %.3g\n", T, T_ref,
+              released);
+  EXPECT_LT(T, released + 3 * T_ref);
+}
+
+TEST(StressOverlap, AnOverlapOfHalfADiameterFailsAtTheFirstStepNamingTheDisk) {
+  // Beyond the 0.3 σ bound the start is not a state of this model: the run must stop at its
+  // first step with "overlap", one of the two disks, and the overlap the first drift leaves:
+  // each disk, at rest, moves F Δt²/2m = k δ Δt²/2m away, so δ(1 − k Δt²/m) = 0.48 σ.
+  const Parameters p = parameters_from_json(overlapped_start());
+  const Derived d = derive(p);
+  std::vector<int> ids;
+  const FinalState start = grid_with_overlaps(d, {0.5}, 1e-4, &ids);
+  const Case c = run_case(overlapped_start(), &start);
+  report("placed overlap 0.5", c);
+  expect_clean_failure(c);
+  const auto& f = c.out.summary["failure"];
+  EXPECT_EQ(f["quantity"], "overlap");
+  EXPECT_EQ(f["step"].get<long long>(), 1);
+  const int particle = f["particle"].get<int>();
+  EXPECT_TRUE(particle == ids[0] || particle == ids[1]) << f.dump();
+  EXPECT_NEAR(f["value"].get<double>(), 0.5 * (1 - 0.2 * 0.2), 1e-12);
 }
 
 // --- system size -----------------------------------------------------------------------------
@@ -230,7 +361,10 @@ TEST(StressSizeRatio, OneToTen) {
   report("size_ratio=0.1", c);
   expect_done_or_clean_failure(c);
   EXPECT_EQ(c.d.N_small, 205);
-  if (c.out.status == RunStatus::done) expect_vy_momentum_conserved(c);
+  if (c.out.status == RunStatus::done) {
+    EXPECT_GT(mean_of(c.out.summary, "shear_stress"), 0);
+    expect_vy_momentum_conserved(c);
+  }
 }
 
 // --- invalid input names its key --------------------------------------------------------------
