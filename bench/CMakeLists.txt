@@ -7,7 +7,7 @@ target_link_libraries(bench_engine PRIVATE jamflow_sim jamflow_options Threads::
 add_executable(restitution_vs_dt study/restitution_vs_dt.cpp)
 target_link_libraries(restitution_vs_dt PRIVATE jamflow_sim jamflow_options)
 add_executable(study study/study_driver.cpp study/study_plan.cpp study/study_analysis.cpp study/study_adaptive.cpp)
-target_link_libraries(study PRIVATE jamflow_sim jamflow_options Threads::Threads)
+target_link_libraries(study PRIVATE jamflow_sim jamflow_campaign jamflow_options Threads::Threads)
 # correlation: τ_int and the slow transient of T, P, S in long runs (the mono T* bars).
 add_executable(correlation study/correlation.cpp)
 target_link_libraries(correlation PRIVATE jamflow_sim jamflow_hdf5 jamflow_options)

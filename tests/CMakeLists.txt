@@ -34,3 +34,6 @@ add_subdirectory(fits)
 add_subdirectory(reports)
 add_subdirectory(e2e)
 add_subdirectory(stress)
+if(JAMFLOW_BUILD_BENCH)  # the study driver is a bench/ program
+  add_subdirectory(study)
+endif()

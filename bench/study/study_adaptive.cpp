@@ -50,7 +50,7 @@ double rel_sd(const std::vector<Seeded>& v, const std::string& obs) {
 void analyse_adaptive(const Plan& plan, const std::map<std::string, RunRecord>& runs, const std::filesystem::path& dir,
                       std::ostream& md) {
   const double tgt = plan.adaptive_target;
-  std::ofstream ad(dir / "adaptive.csv"), per(dir / "adaptive_seeds.csv");
+  AtomicText ad(dir / "adaptive.csv"), per(dir / "adaptive_seeds.csv");
   ad << "state,target,seeds,stopped,adaptive_strain_mean,adaptive_strain_max,adaptive_cpu_s_mean,adaptive_worst_rel_max,"
         "adaptive_chi2dof_P,adaptive_chi2dof_eta,adaptive_chi2dof_T,adaptive_sd_P,adaptive_sd_eta,adaptive_sd_T,"
         "fixed_strain_median,fixed_strain_max,fixed_cpu_s_median,fixed_cpu_s_max,seeds_adaptive_cheaper,adaptive_cpu_s_line_mean\n";
@@ -169,6 +169,8 @@ void analyse_adaptive(const Plan& plan, const std::map<std::string, RunRecord>& 
                     100 * std::sqrt(e));
       md << buf;
     }
+  ad.commit();
+  per.commit();
 }
 
 }  // namespace jamflow::study

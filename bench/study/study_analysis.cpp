@@ -1,10 +1,13 @@
 #include "study_analysis.hpp"
 
+#include "campaign/atomic_file.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 namespace jamflow::study {
 
@@ -129,12 +132,12 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
     return b;
   };
 
-  std::ofstream knobs(dir / "knobs.csv");
+  AtomicText knobs(dir / "knobs.csv");
   knobs << "group,state,knob,value,obs,n,mean,se_spread,err_run,rel_err_run,rel_sd_run,rel_bias,rel_bias_err,"
            "rel_bias_truth,rel_bias_truth_err,rel_total_truth,chi2,dof,cpu_s,particle_steps,strain_sampled\n";
-  std::ofstream pareto(dir / "pareto.csv");
+  AtomicText pareto(dir / "pareto.csv");
   pareto << "state,obs,group,value,cpu_s,particle_steps,rel_total_truth,on_front\n";
-  std::ofstream md(dir / "tables.md");
+  AtomicText md(dir / "tables.md");
   md << "Engine: " << (runs.empty() ? "?" : runs.begin()->second.engine_version) << ", scale " << plan.scale
      << ". Bias in % of the group's reference (± its error: the larger of the reported-bar and the seed-spread "
         "error of the means), err/run = the engine's error bar of one run in % (in brackets the scatter of one run "
@@ -196,7 +199,7 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
   }
 
   // Error-bar validation: over independent seeds, Σχ² / Σdof should be 1 ± √(2/dof).
-  std::ofstream eb(dir / "errorbars.csv");
+  AtomicText eb(dir / "errorbars.csv");
   eb << "group,state,obs,chi2,dof,chi2_dof,expected_spread\n";
   md << "\n#### error-bar validation (χ² of the seed means about their mean with the reported bars)\n\n"
         "| group | state | P* χ²/dof | η* χ²/dof | T* χ²/dof | dof | 1 ± √(2/dof) |\n|---|---|---|---|---|---|---|\n";
@@ -276,18 +279,23 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
                   100 * psd / pm, 100 * perr / pm, 100 * tsd / tm, 100 * terr / tm, tchi);
     md << buf;
   }
-  pareto.close();
-  void write_pareto_front(const std::filesystem::path&);
-  write_pareto_front(dir / "pareto.csv");
+  std::string mark_pareto_front(const std::string&);
+  const std::string points = pareto.str();
+  pareto.str(mark_pareto_front(points));
 
   analyse_adaptive(plan, runs, dir, md);
+  knobs.commit();
+  eb.commit();
+  pareto.commit();
+  md.commit();
   std::fprintf(stdout, "wrote %s/{knobs,errorbars,pareto,adaptive,adaptive_seeds}.csv and tables.md (%zu runs)\n", dir.c_str(),
                runs.size());
 }
 
-/// Marks the non-dominated points (lower cost and lower error) per state and observable.
-void write_pareto_front(const std::filesystem::path& file) {
-  std::ifstream in(file);
+/// Marks the non-dominated points (lower cost and lower error) per state and observable: the
+/// table of points with its last column (on_front) filled in.
+std::string mark_pareto_front(const std::string& points) {
+  std::istringstream in(points);
   std::string header, line;
   std::getline(in, header);
   std::vector<std::vector<std::string>> rows;
@@ -297,8 +305,7 @@ void write_pareto_front(const std::filesystem::path& file) {
     for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
     rows.push_back(f);
   }
-  in.close();
-  std::ofstream out(file);
+  std::ostringstream out;
   out << header << '\n';
   for (const auto& r : rows) {
     bool dominated = false;
@@ -309,6 +316,9 @@ void write_pareto_front(const std::filesystem::path& file) {
     for (std::size_t k = 0; k + 1 < r.size(); ++k) out << r[k] << ',';
     out << (dominated ? 0 : 1) << '\n';
   }
+  return out.str();
 }
+
+void AtomicText::commit() { campaign::write_file_atomic(path_, str()); }
 
 }  // namespace jamflow::study

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,18 @@ inline const std::vector<std::string> recorded_observables = {"P_star", "eta_sta
                                                               "collision_rate"};
 
 /// Writes knobs.csv, errorbars.csv, pareto.csv, adaptive.csv into `dir` and prints a digest.
+/// An output table of the study, filled as a stream and written atomically by commit() (the
+/// project's one writer, campaign/atomic_file.hpp): a study killed while analysing leaves the
+/// old tables or the new ones, never half of one.
+class AtomicText : public std::ostringstream {
+ public:
+  explicit AtomicText(std::filesystem::path path) : path_(std::move(path)) {}
+  void commit();
+
+ private:
+  std::filesystem::path path_;
+};
+
 void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, const std::filesystem::path& dir);
 /// The adaptive comparison (study_adaptive.cpp): adaptive.csv, adaptive_seeds.csv and its tables.
 void analyse_adaptive(const Plan& plan, const std::map<std::string, RunRecord>& runs, const std::filesystem::path& dir,

@@ -193,7 +193,17 @@ int main(int argc, char** argv) {
     for (const Job& j : plan.jobs)
       if (!runs.count(j.key)) (j.alone ? alone : todo).push_back(&j);
     const bool fresh = !std::filesystem::exists(runs_csv);
+    // A study killed while appending leaves a cut last line without its newline: end it, so
+    // the next record starts a line of its own (read_runs skips the cut one, and its job is run
+    // again once) instead of being glued to it and lost on every later read.
+    bool cut = false;
+    if (!fresh && std::filesystem::file_size(runs_csv) > 0) {
+      std::ifstream in(runs_csv, std::ios::binary);
+      in.seekg(-1, std::ios::end);
+      cut = in.get() != '\n';
+    }
     std::ofstream csv(runs_csv, std::ios::app);
+    if (cut) csv << '\n' << std::flush;
     if (fresh) {
       csv << header;
       for (const auto& name : recorded_observables) csv << ',' << name << ',' << name << "_err";
