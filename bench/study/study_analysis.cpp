@@ -91,6 +91,33 @@ struct Bias {
   double rel = NAN, rel_err = NAN;
 };
 
+/// Marks the non-dominated points (lower cost and lower error) per state and observable: the
+/// table of points with its last column (on_front) filled in.
+std::string mark_pareto_front(const std::string& points) {
+  std::istringstream in(points);
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    rows.push_back(f);
+  }
+  std::ostringstream out;
+  out << header << '\n';
+  for (const auto& r : rows) {
+    bool dominated = false;
+    for (const auto& o : rows)
+      if (&o != &r && o[0] == r[0] && o[1] == r[1] && std::stod(o[4]) <= std::stod(r[4]) &&
+          std::stod(o[6]) < std::stod(r[6]))
+        dominated = true;
+    for (std::size_t k = 0; k + 1 < r.size(); ++k) out << r[k] << ',';
+    out << (dominated ? 0 : 1) << '\n';
+  }
+  return out.str();
+}
+
 }  // namespace
 
 void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, const std::filesystem::path& dir) {
@@ -279,7 +306,6 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
                   100 * psd / pm, 100 * perr / pm, 100 * tsd / tm, 100 * terr / tm, tchi);
     md << buf;
   }
-  std::string mark_pareto_front(const std::string&);
   const std::string points = pareto.str();
   pareto.str(mark_pareto_front(points));
 
@@ -290,33 +316,6 @@ void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, con
   md.commit();
   std::fprintf(stdout, "wrote %s/{knobs,errorbars,pareto,adaptive,adaptive_seeds}.csv and tables.md (%zu runs)\n", dir.c_str(),
                runs.size());
-}
-
-/// Marks the non-dominated points (lower cost and lower error) per state and observable: the
-/// table of points with its last column (on_front) filled in.
-std::string mark_pareto_front(const std::string& points) {
-  std::istringstream in(points);
-  std::string header, line;
-  std::getline(in, header);
-  std::vector<std::vector<std::string>> rows;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
-    rows.push_back(f);
-  }
-  std::ostringstream out;
-  out << header << '\n';
-  for (const auto& r : rows) {
-    bool dominated = false;
-    for (const auto& o : rows)
-      if (&o != &r && o[0] == r[0] && o[1] == r[1] && std::stod(o[4]) <= std::stod(r[4]) &&
-          std::stod(o[6]) < std::stod(r[6]))
-        dominated = true;
-    for (std::size_t k = 0; k + 1 < r.size(); ++k) out << r[k] << ',';
-    out << (dominated ? 0 : 1) << '\n';
-  }
-  return out.str();
 }
 
 void AtomicText::commit() { campaign::write_file_atomic(path_, str()); }

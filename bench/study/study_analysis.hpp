@@ -33,7 +33,6 @@ inline const std::vector<std::string> study_observables = {"P_star", "eta_star",
 inline const std::vector<std::string> recorded_observables = {"P_star", "eta_star", "T_star", "T", "Z",
                                                               "collision_rate"};
 
-/// Writes knobs.csv, errorbars.csv, pareto.csv, adaptive.csv into `dir` and prints a digest.
 /// An output table of the study, filled as a stream and written atomically by commit() (the
 /// project's one writer, campaign/atomic_file.hpp): a study killed while analysing leaves the
 /// old tables or the new ones, never half of one.
@@ -46,6 +45,7 @@ class AtomicText : public std::ostringstream {
   std::filesystem::path path_;
 };
 
+/// Writes knobs.csv, errorbars.csv, pareto.csv, adaptive.csv into `dir` and prints a digest.
 void analyse(const Plan& plan, const std::map<std::string, RunRecord>& runs, const std::filesystem::path& dir);
 /// The adaptive comparison (study_adaptive.cpp): adaptive.csv, adaptive_seeds.csv and its tables.
 void analyse_adaptive(const Plan& plan, const std::map<std::string, RunRecord>& runs, const std::filesystem::path& dir,
