@@ -46,6 +46,7 @@ struct TempDir {
 struct FinalState {
   double L = 0, offset = 0, gamma_dot = 0;
   std::vector<double> x, y, vx, vy, diameter;
+  std::vector<double> T_series;  ///< result.h5 series/T (sampling stage), when read from a result
 };
 
 inline double read_attr(hid_t obj, const char* name) {
@@ -86,6 +87,11 @@ inline FinalState read_final_state(const fs::path& result) {
     s.vy = read_doubles(g, "vy");
     s.diameter = read_doubles(g, "diameter");
     H5Gclose(g);
+  }
+  if (H5Lexists(f, "series", H5P_DEFAULT) > 0) {
+    hid_t series = H5Gopen2(f, "series", H5P_DEFAULT);
+    if (H5Lexists(series, "T", H5P_DEFAULT) > 0) s.T_series = read_doubles(series, "T");
+    H5Gclose(series);
   }
   H5Fclose(f);
   return s;

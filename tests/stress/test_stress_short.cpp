@@ -72,6 +72,34 @@ INSTANTIATE_TEST_SUITE_P(E, StressRestitution, ::testing::Values(0.05, 0.1, 0.99
                            return "e_" + s;
                          });
 
+TEST(StressRestitution, NearlyElasticStillHeats) {
+  // e = 0.9999: 1 − e² = 2e-4, so the collisions remove almost nothing of the shear's viscous
+  // heating and T is far below its steady value (T* = T(1 − e²)/(γ̇σ)² ~ 0.25 here, against
+  // ~5–10 at dissipative steady states): over the sampled strain T must rise. The last third of
+  // the T series lies above the first, by more than 3 standard errors of the two thirds'
+  // difference (their entries' scatter; adjacent entries are pooled samples, so correlated:
+  // the margin is a floor, the rise is tens of per cent).
+  const Case c = run_case(base({{"e", 0.9999}, {"strain_sample", 1.5}}));
+  report("e=0.9999, strain 0.2 + 1.5", c);
+  expect_done_and_sensible(c);
+  const auto& T = c.final_state.T_series;
+  ASSERT_GE(T.size(), 9u);
+  const std::size_t third = T.size() / 3;
+  auto mean_sd = [&](std::size_t from, std::size_t to, double& m, double& se) {
+    m = 0;
+    for (std::size_t k = from; k < to; ++k) m += T[k] / (to - from);
+    double v = 0;
+    for (std::size_t k = from; k < to; ++k) v += (T[k] - m) * (T[k] - m) / (to - from - 1);
+    se = std::sqrt(v / (to - from));
+  };
+  double first, se_first, last, se_last;
+  mean_sd(0, third, first, se_first);
+  mean_sd(T.size() - third, T.size(), last, se_last);
+  std::printf("STRESS e=0.9999: T first third %.4g +- %.2g, last third %.4g +- %.2g (%zu entries)\n", first, se_first, last,
+              se_last, T.size());
+  EXPECT_GT(last - first, 3 * std::hypot(se_first, se_last));
+}
+
 TEST(StressRestitution, ExactlyElasticHeatsUpWithoutDissipation) {
   // e = 1: ζ = 0, nothing removes the viscous heating of the shear, so T grows without a
   // steady state, and T* = T (1 − e²)/(m γ̇² s0²) is exactly 0. Documented outcome: the run
@@ -296,9 +324,13 @@ void check_long_strain(const Case& c) {
   EXPECT_NEAR(c.out.summary["strain"].get<double>(), 1000.0, c.d.gamma_dot * c.p.dt * 1.0001);
   expect_offset_precise(c);
   expect_vy_momentum_conserved(c);
+  // The final state is written boxed (DESIGN.md §6): x in [0, L), y in [−L/2, L/2).
   for (std::size_t k = 0; k < c.final_state.x.size(); ++k) {
     EXPECT_TRUE(std::isfinite(c.final_state.x[k]) && std::isfinite(c.final_state.y[k]));
-    EXPECT_LE(std::abs(c.final_state.y[k]), c.d.L);
+    EXPECT_GE(c.final_state.x[k], 0);
+    EXPECT_LT(c.final_state.x[k], c.d.L);
+    EXPECT_GE(c.final_state.y[k], -c.d.L / 2);
+    EXPECT_LT(c.final_state.y[k], c.d.L / 2);
   }
 }
 json long_strain(int N) {
