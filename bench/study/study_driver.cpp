@@ -186,7 +186,7 @@ int main(int argc, char** argv) {
   }
   std::filesystem::create_directories(out_dir);
   const std::filesystem::path runs_csv = std::filesystem::path(out_dir) / "runs.csv";
-  std::map<std::string, RunRecord> runs = read_runs(runs_csv);
+  const std::map<std::string, RunRecord> runs = read_runs(runs_csv);
 
   if (!analyse_only) {
     std::vector<const Job*> todo, alone;
@@ -215,7 +215,6 @@ int main(int argc, char** argv) {
     const double total = static_cast<double>(todo.size() + alone.size());
     auto record = [&](const RunRecord& r) {
       std::lock_guard lock(mutex);
-      runs[r.key] = r;
       csv << csv_line(r) << '\n' << std::flush;
       std::fprintf(stderr, "[%3.0f%%] %s %s %s cpu %.1f s\n", 100.0 * ++done / total, r.key.c_str(),
                    r.state.c_str(), r.status.c_str(), r.cpu_s);
@@ -230,7 +229,8 @@ int main(int argc, char** argv) {
     for (const Job* j : alone) record(run_job(*j));
   }
   // The whole plan's analysis of everything in runs.csv, so --only GROUP does not leave tables.md
-  // and knobs.csv with that group alone.
-  analyse(full, runs, out_dir);
+  // and knobs.csv with that group alone. Read back from the file, not from the runs in memory
+  // (full precision): the tables of a fresh study are then those any later --analyse-only writes.
+  analyse(full, read_runs(runs_csv), out_dir);
   return 0;
 }
