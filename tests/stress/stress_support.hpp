@@ -1,7 +1,8 @@
 #pragma once
 // Shared helpers of the numerical-stability stress suite (issue 7, "Stress suite").
 // Black-box: only the public engine API (sim/engine.hpp) and the documented result.h5 layout
-// (final_state group: x, y, vx, vy, diameter datasets; L, offset, gamma_dot attributes).
+// (final_state group: x, y, vx, vy, diameter datasets; L, offset, gamma_dot attributes), read
+// here with the HDF5 C API; hand-built starts are written with the project's sim/hdf5_file.hpp.
 
 #include <gtest/gtest.h>
 
@@ -19,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/engine.hpp"
+#include "sim/hdf5_file.hpp"
 
 namespace stress {
 
@@ -97,38 +99,20 @@ inline FinalState read_final_state(const fs::path& result) {
   return s;
 }
 
-inline void write_attr(hid_t obj, const char* name, double v) {
-  hid_t sp = H5Screate(H5S_SCALAR);
-  hid_t a = H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
-  H5Aclose(a);
-  H5Sclose(sp);
-}
-
-inline void write_doubles(hid_t g, const char* name, const std::vector<double>& v) {
-  const hsize_t n = v.size();
-  hid_t sp = H5Screate_simple(1, &n, nullptr);
-  hid_t d = H5Dcreate2(g, name, H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-  H5Dclose(d);
-  H5Sclose(sp);
-}
-
 /// A hand-built start in the documented final_state layout, for a continuation run
 /// (RunOptions::files.initial_state): the engine takes it as it is, without overlap removal.
+/// Written with the project's HDF5 helpers (sim/hdf5_file.hpp); the reading above stays the
+/// suite's own, so that the documented layout is checked independently of the engine's reader.
 inline void write_initial_state(const fs::path& path, const FinalState& s) {
-  hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  hid_t g = H5Gcreate2(f, "final_state", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  write_attr(g, "L", s.L);
-  write_attr(g, "offset", s.offset);
-  write_attr(g, "gamma_dot", s.gamma_dot);
-  write_doubles(g, "x", s.x);
-  write_doubles(g, "y", s.y);
-  write_doubles(g, "vx", s.vx);
-  write_doubles(g, "vy", s.vy);
-  write_doubles(g, "diameter", s.diameter);
-  H5Gclose(g);
-  H5Fclose(f);
+  namespace h5 = jamflow::sim::h5;
+  h5::write_atomically(path, [&](hid_t f) {
+    h5::Handle g = h5::create_group(f, "final_state");
+    h5::attr(g.id(), "L", s.L);
+    h5::attr(g.id(), "offset", s.offset);
+    h5::attr(g.id(), "gamma_dot", s.gamma_dot);
+    for (const auto& [name, v] : {std::pair{"x", &s.x}, {"y", &s.y}, {"vx", &s.vx}, {"vy", &s.vy}, {"diameter", &s.diameter}})
+      h5::write(g.id(), name, *v);
+  });
 }
 
 /// A run with a result file, so the final state can be inspected.

@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "fits/theory.hpp"
 #include "stress_support.hpp"
 
 using namespace stress;
@@ -147,9 +148,7 @@ TEST(StressPhi, DiluteMonoMeetsEnskog) {
   // tolerance: 3 of the run's errors, plus 5 % for the Enskog closure itself in a gas at
   // e = 0.9 (non-Gaussian velocities, shear anisotropy).
   const double phi = 0.05, e = 0.9;
-  const double g2 = (1 - 7 * phi / 16) / ((1 - phi) * (1 - phi));
-  const double g4 = g2 - (phi * phi * phi / 16) / (8 * std::pow(1 - phi, 4));
-  const double enskog = (1 + e) * phi * g4;
+  const double enskog = jamflow::fits::theory::P4_star_inelastic(phi, e);
   const Case c = run_case({{"N", 256}, {"phi", phi}, {"dispersity", "mono"}, {"e", e}, {"tau_c", 1.11e-3},
                            {"strain_equil", 0.5}, {"strain_sample", 4.0}, {"seed", 7}});
   report("phi=0.05, mono, tau_c=1.11e-3", c);
@@ -264,7 +263,8 @@ TEST(StressOverlap, PlacedOverlapsBelowTheBoundArePushedApartAndDissipated) {
   const Parameters p = parameters_from_json(overlapped_start());
   const Derived d = derive(p);
   std::vector<int> ids;
-  const FinalState start = grid_with_overlaps(d, {0.05, 0.10, 0.15, 0.20, 0.25, 0.25, 0.25, 0.25}, 1e-4, &ids);
+  const std::vector<double> overlaps = {0.05, 0.10, 0.15, 0.20, 0.25, 0.25, 0.25, 0.25};
+  const FinalState start = grid_with_overlaps(d, overlaps, 1e-4, &ids);
   ASSERT_NEAR(largest_overlap(start), 0.25, 1e-12);
   const Case c = run_case(overlapped_start(), &start);
   report("placed overlaps 0.05-0.25", c);
@@ -274,7 +274,8 @@ TEST(StressOverlap, PlacedOverlapsBelowTheBoundArePushedApartAndDissipated) {
   // Energy: a disk's kinetic energy, T in 2D, cannot exceed what the springs released per
   // disk plus what the shear puts in at steady state (the same box prepared as usual, its T
   // the attractor); 3× that for the fluctuations of 64 disks. A runaway breaks this.
-  const double released = 0.5 * (0.05 * 0.05 + 0.1 * 0.1 + 0.15 * 0.15 + 0.2 * 0.2 + 4 * 0.25 * 0.25) / 64;
+  double released = 0;  // Σ k δ²/2 per disk (k = 1, σ = 1)
+  for (const double delta : overlaps) released += 0.5 * delta * delta / 64;
   const Case reference = run_case(overlapped_start());
   expect_done_and_sensible(reference);
   const double T = mean_of(c.out.summary, "T"), T_ref = mean_of(reference.out.summary, "T");

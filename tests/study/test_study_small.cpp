@@ -6,8 +6,6 @@
 // run (runs.csv is its record: a re-run reads it and computes only what is missing).
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -59,17 +57,21 @@ int run_study(const fs::path& out, const std::string& extra = "") {
   return std::system(cmd.c_str());
 }
 
-/// One study at small scale, shared by the tests (its runs are the expensive part).
+/// One study at small scale, shared by the tests (its runs are the expensive part): CTest's
+/// fixture setup runs it into JAMFLOW_STUDY_DIR once for all cases; run outside CTest, the first
+/// case that finds no tables runs it there.
 class StudySmall : public ::testing::Test {
  protected:
   static fs::path dir;
   static int status;
   static void SetUpTestSuite() {
-    char tmpl[] = "/tmp/jamflow-study-XXXXXX";
-    dir = mkdtemp(tmpl);
-    status = run_study(dir);
+    dir = JAMFLOW_STUDY_DIR;
+    status = 0;
+    if (!fs::exists(dir / "knobs.csv")) {
+      fs::create_directories(dir);
+      status = run_study(dir);
+    }
   }
-  static void TearDownTestSuite() { fs::remove_all(dir); }
   void SetUp() override { ASSERT_EQ(status, 0) << read_text(dir / "log.txt"); }
 };
 fs::path StudySmall::dir;
@@ -171,6 +173,7 @@ TEST_F(StudySmall, AStudyKilledWhileWritingARunLosesOnlyThatRunAndRecordsItOnce)
   // study must run that job once more and record it on a line of its own: then a third study
   // finds everything and computes nothing.
   const fs::path cut = dir / "cut";
+  fs::remove_all(cut);
   fs::create_directories(cut);
   std::string runs = read_text(dir / "runs.csv");
   ASSERT_EQ(runs.back(), '\n');
