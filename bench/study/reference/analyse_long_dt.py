@@ -16,7 +16,7 @@ import math
 import statistics
 import sys
 
-from analyse_seeds import gammq  # the chi^2 p-value, Q(dof/2, chi^2/2)
+from analyse_seeds import seeds_chi2_dof
 
 OBS = ["P_star", "eta_star", "T_star"]
 
@@ -47,12 +47,9 @@ def arm(rows, obs):
     n = len(v)
     mean = statistics.fmean(v)
     sd = statistics.stdev(v) if n > 1 else float("nan")
-    w = [1 / e ** 2 for e in err]
-    wmean = sum(a * b for a, b in zip(w, v)) / sum(w)
-    chi2 = sum(((a - wmean) / e) ** 2 for a, e in zip(v, err))
-    dof = n - 1
+    chi2, p = seeds_chi2_dof(v, err)
     return {"n": n, "mean": mean, "sd": sd, "se": sd / math.sqrt(n), "bar": math.sqrt(statistics.fmean([e * e for e in err])),
-            "chi2": chi2 / dof, "p": gammq(dof / 2, chi2 / 2), "strain": rows[0]["strain_equil"] + " + " + rows[0]["strain_sample"]}
+            "chi2": chi2, "p": p, "strain": rows[0]["strain_equil"] + " + " + rows[0]["strain_sample"]}
 
 
 def main():

@@ -84,6 +84,18 @@ def chi2_p(chi2, dof):
     return gammq(dof / 2.0, chi2 / 2.0)
 
 
+def seeds_chi2_dof(values, errors):
+    """chi^2/dof of seed values about their inverse-variance weighted mean with their reported
+    errors, and its p-value; (nan, nan) for a single seed."""
+    dof = len(values) - 1
+    if dof < 1:
+        return float("nan"), float("nan")
+    w = [1 / e ** 2 for e in errors]
+    m = sum(a * b for a, b in zip(w, values)) / sum(w)
+    c = sum(((a - m) / e) ** 2 for a, e in zip(values, errors))
+    return c / dof, chi2_p(c, dof)
+
+
 def is_state(r, state):
     """Whether table row r belongs to the state point (dispersity, phi, e, N, tau_c)."""
     return (r["dispersity"] == state["dispersity"] and int(r["N"]) == state["N"]

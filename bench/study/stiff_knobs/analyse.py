@@ -22,7 +22,7 @@ import statistics
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "reference"))
-from analyse_seeds import gammq  # noqa: E402  the chi^2 p-value, Q(dof/2, chi^2/2)
+from analyse_seeds import seeds_chi2_dof  # noqa: E402
 
 OBS = ["P_star", "eta_star", "T_star"]
 KNOBS = {"N": ("N", max), "transient": ("strain_equil", max), "sampling": ("strain_sample", max), "skin": ("skin", lambda v: 0.2)}
@@ -31,14 +31,6 @@ REFERENCE = ["reference_table.csv", "reference_stiff_seeds_table.csv", "referenc
 
 def state_of(r):
     return f"{r['dispersity']} φ {float(r['phi']):g}"
-
-
-def chi2(v, err):
-    w = [1 / e ** 2 for e in err]
-    m = sum(a * b for a, b in zip(w, v)) / sum(w)
-    c = sum(((a - m) / e) ** 2 for a, e in zip(v, err))
-    dof = len(v) - 1
-    return (c / dof, gammq(dof / 2, c / 2)) if dof > 0 else (float("nan"), float("nan"))
 
 
 def main():
@@ -65,7 +57,7 @@ def main():
                     mean = statistics.fmean(x)
                     sd = statistics.stdev(x) if len(x) > 1 else float("nan")
                     bar = math.sqrt(statistics.fmean([a * a for a in e]))
-                    c, p = chi2(x, e)
+                    c, p = seeds_chi2_dof(x, e)
                     if v == ref_value:
                         bias = "reference"
                     else:

@@ -16,7 +16,7 @@ import statistics
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "reference"))
-from analyse_seeds import gammq  # noqa: E402  the chi^2 p-value, Q(dof/2, chi^2/2)
+from analyse_seeds import seeds_chi2_dof  # noqa: E402
 
 
 def main():
@@ -37,10 +37,7 @@ def main():
             e = [float(r[obs + "_err"]) for r in cell]
             m, sd = statistics.fmean(x), statistics.stdev(x)
             bar = math.sqrt(statistics.fmean([a * a for a in e]))
-            w = [1 / a ** 2 for a in e]
-            wm = sum(a * b for a, b in zip(w, x)) / sum(w)
-            c = sum(((a - wm) / b) ** 2 for a, b in zip(x, e))
-            dof = len(x) - 1
+            c, p = seeds_chi2_dof(x, e)
             if dt == 0.02:
                 bias = "reference"
             else:
@@ -53,7 +50,7 @@ def main():
                 mark = "**" if abs(b) > 2 * se / mr else ""
                 bias = f"{mark}{100 * b:+.2f} ± {100 * se / mr:.2f}{mark}"
             print(f"| {dt:g} | {obs} | {len(x)} | {m:.5g} | {100 * sd / m:.2f} | {100 * bar / m:.2f} | "
-                  f"{c / dof:.2f} ({gammq(dof / 2, c / 2):.2f}) | {bias} | {cpu:.1f} |")
+                  f"{c:.2f} ({p:.2f}) | {bias} | {cpu:.1f} |")
 
 
 if __name__ == "__main__":
